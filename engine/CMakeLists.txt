@@ -14,7 +14,8 @@ add_library(deckwake_engine
   rotorcraft/aircraft_io.cpp
   ship/ship_motion.cpp
   ship/ship_pose.cpp
+  turbulence/spectral_filter.cpp
   turbulence/sum_of_cosines.cpp
   turbulence/zone_psd_table.cpp
 )
-target_link_libraries(deckwake_engine PUBLIC deckwake_flags nlohmann_json::nlohmann_json Random123)
+target_link_libraries(deckwake_engine PUBLIC deckwake_flags nlohmann_json::nlohmann_json Random123 Eigen3::Eigen)

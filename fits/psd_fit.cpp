@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 
+#include "engine/core/demand.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "fits/chi_square.h"
@@ -268,6 +269,18 @@ int PsdModelShape::ParameterCount() const {
     case PsdFamily::kPeaks: return 2 + 3 * order;
   }
   return 0;
+}
+
+std::vector<RationalSection> RationalSections(const PsdModelShape& shape, const std::vector<double>& p) {
+  DECKWAKE_DEMAND(shape.family == PsdFamily::kRational && static_cast<int>(p.size()) == shape.ParameterCount());
+  std::vector<RationalSection> sections;
+  int i = 1;
+  for (bool pole : {true, false}) {
+    for (int q = 0; q < (pole ? shape.PoleQuadratics() : shape.ZeroQuadratics()); ++q, i += 2)
+      sections.push_back({pole, true, std::exp(p[i]), std::exp(p[i + 1])});
+    if (pole ? shape.PoleLinear() : shape.ZeroLinear()) sections.push_back({pole, false, std::exp(p[i++]), 0.0});
+  }
+  return sections;
 }
 
 std::string PsdModelName(const PsdModelShape& shape) {

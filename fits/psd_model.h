@@ -116,6 +116,16 @@ T LogPsd(const PsdModelShape& shape, const T* p, double f_hz) {
   return T(0);
 }
 
+/// A rational model's sections, in parameter order: pole quadratics, the pole first-order section, zero
+/// quadratics, the zero first-order section. `zeta` is 0 for a first-order section.
+struct RationalSection {
+  bool pole = true;
+  bool quadratic = true;
+  double f_hz = 0;  ///< [Hz] natural (or corner) frequency
+  double zeta = 0;  ///< [-] damping ratio of a quadratic
+};
+std::vector<RationalSection> RationalSections(const PsdModelShape& shape, const std::vector<double>& p);
+
 /// S(f) for double parameters.
 inline double Psd(const PsdModelShape& shape, const std::vector<double>& p, double f_hz) {
   return std::exp(LogPsd(shape, p.data(), f_hz));

@@ -1,0 +1,136 @@
+#include "engine/turbulence/spectral_filter.h"
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+#include "engine/core/demand.h"
+
+namespace deckwake::turbulence {
+namespace {
+
+constexpr double kWhiteNoiseDensity = 0.5;  ///< two-sided, so the output's one-sided PSD is |H|^2
+
+using Matrix = Eigen::MatrixXd;
+
+Matrix ToMatrix(const std::array<double, kMaxFilterOrder * kMaxFilterOrder>& a, int n) {
+  Matrix m(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) m(i, j) = a[i * kMaxFilterOrder + j];
+  return m;
+}
+
+void FromMatrix(const Matrix& m, std::array<double, kMaxFilterOrder * kMaxFilterOrder>& a) {
+  a.fill(0.0);
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j) a[i * kMaxFilterOrder + j] = m(i, j);
+}
+
+// A factor F with F F^T = S for a symmetric positive semi-definite S: the symmetric square root
+// V diag(sqrt(max(lambda, 0))) V^T (a Cholesky factor fails on the nearly singular covariances of
+// smooth, slowly sampled filters; rounding can make their smallest eigenvalues slightly negative).
+Matrix SquareRoot(const Matrix& s) {
+  const Matrix symmetric = 0.5 * (s + s.transpose());
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(symmetric);
+  const Eigen::VectorXd root = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  return eig.eigenvectors() * root.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+double ContinuousFilter::Psd(double f_hz) const {
+  const int n = order;
+  Eigen::MatrixXcd m = -ToMatrix(A, n).cast<std::complex<double>>();
+  m.diagonal().array() += std::complex<double>(0.0, 2.0 * 3.14159265358979323846 * f_hz);
+  Eigen::VectorXcd b(n);
+  for (int i = 0; i < n; ++i) b(i) = B[i];
+  const Eigen::VectorXcd x = m.partialPivLu().solve(b);
+  std::complex<double> h = 0;
+  for (int i = 0; i < n; ++i) h += C[i] * x(i);
+  return std::norm(h);
+}
+
+DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, double time_scale, double output_scale) {
+  if (!(time_step_s > 0) || !std::isfinite(time_step_s))
+    throw std::invalid_argument("spectral filter: time step " + std::to_string(time_step_s) + " must be > 0");
+  if (!(time_scale > 0) || !std::isfinite(time_scale) || !std::isfinite(output_scale))
+    throw std::invalid_argument("spectral filter: time scale " + std::to_string(time_scale) + " must be > 0");
+  const int n = filter.order;
+  DECKWAKE_DEMAND(n >= 1 && n <= kMaxFilterOrder);
+  const Matrix a = time_scale * ToMatrix(filter.A, n);
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b(i) = time_scale * filter.B[i];
+  const Eigen::VectorXcd poles = a.eigenvalues();
+  for (int i = 0; i < n; ++i)
+    if (!(poles(i).real() < 0))
+      throw std::invalid_argument("spectral filter: pole " + std::to_string(poles(i).real()) + " + " +
+                                  std::to_string(poles(i).imag()) + "i is not stable (real part must be < 0)");
+  const Matrix q = kWhiteNoiseDensity * b * b.transpose();
+  // Van Loan: exp([[-A, Q], [0, A^T]] dt) = [[., G12], [0, G22]]; Phi = G22^T, Qd = Phi G12.
+  Matrix m = Matrix::Zero(2 * n, 2 * n);
+  m.topLeftCorner(n, n) = -a * time_step_s;
+  m.topRightCorner(n, n) = q * time_step_s;
+  m.bottomRightCorner(n, n) = a.transpose() * time_step_s;
+  const Matrix e = m.exp();
+  const Matrix phi = e.bottomRightCorner(n, n).transpose();
+  const Matrix qd = phi * e.topRightCorner(n, n);
+  // Stationary covariance: A P + P A^T + Q = 0, solved as (I kron A + A kron I) vec(P) = -vec(Q).
+  const Matrix identity = Matrix::Identity(n, n);
+  Matrix kron(n * n, n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      kron.block(i * n, j * n, n, n) = a(i, j) * identity + (i == j ? a : Matrix::Zero(n, n));
+  // vec is column-major: vec(A P) = (I kron A) vec(P), vec(P A^T) = (A kron I) vec(P).
+  Eigen::VectorXd vec_q = Eigen::Map<const Eigen::VectorXd>(q.data(), n * n);
+  const Eigen::VectorXd vec_p = kron.fullPivLu().solve(-vec_q);
+  const Matrix p = Eigen::Map<const Matrix>(vec_p.data(), n, n);
+
+  DiscreteFilter d;
+  d.order = n;
+  FromMatrix(phi, d.Phi);
+  FromMatrix(SquareRoot(qd), d.noise);
+  FromMatrix(SquareRoot(p), d.stationary);
+  for (int i = 0; i < n; ++i) d.C[i] = output_scale * filter.C[i];
+  return d;
+}
+
+void FilterNormals(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t slot, std::uint32_t draw, int count,
+                   double* out) {
+  for (int i = 0, block = 0; i < count; i += 2, ++block) {
+    const random::NormalPair z = random::NormalsFromWords(random::PhiloxWords(
+        seed, trial_id, random::Stream::kFilterNoise, slot, draw * 4u + static_cast<std::uint32_t>(block)));
+    out[i] = z.first;
+    if (i + 1 < count) out[i + 1] = z.second;
+  }
+}
+
+std::size_t FilterSynthesizer::AddChannel(std::uint32_t slot, const DiscreteFilter& filter) {
+  DECKWAKE_DEMAND_MSG(step_ == 0, "filter channels are added before the first step");
+  slots_.push_back(slot);
+  filters_.push_back(filter);
+  state_.resize(state_.size() + kMaxFilterOrder, 0.0);
+  double z[kMaxFilterOrder];
+  FilterNormals(seed_, trial_, slot, 0, filter.order, z);
+  double* x = state_.data() + (slots_.size() - 1) * kMaxFilterOrder;
+  for (int i = 0; i < filter.order; ++i) {
+    x[i] = 0.0;
+    for (int j = 0; j < filter.order; ++j) x[i] += filter.stationary[i * kMaxFilterOrder + j] * z[j];
+  }
+  return slots_.size() - 1;
+}
+
+void FilterSynthesizer::Step(std::span<double> out) {
+  DECKWAKE_DEMAND(out.size() == slots_.size());
+  ++step_;
+  double z[kMaxFilterOrder];
+  for (std::size_t c = 0; c < slots_.size(); ++c) {
+    FilterNormals(seed_, trial_, slots_[c], step_, filters_[c].order, z);
+    out[c] = StepFilter(filters_[c], state_.data() + c * kMaxFilterOrder, z);
+  }
+}
+
+}  // namespace deckwake::turbulence
