@@ -10,6 +10,7 @@ add_library(deckwake_engine
   io/atomic_file.cpp
   io/csv_table.cpp
   io/json_file.cpp
+  io/output_path.cpp
   pilot/reference_trajectory.cpp
   rotorcraft/aircraft_io.cpp
   ship/ship_motion.cpp

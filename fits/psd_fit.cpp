@@ -231,6 +231,7 @@ Solution Solve(const MeasuredPsd& psd, const PsdModelShape& shape, std::vector<d
   options.parameter_tolerance = 1e-10;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
+  const std::vector<double> initial = start;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   Solution s;
@@ -239,6 +240,14 @@ Solution Solve(const MeasuredPsd& psd, const PsdModelShape& shape, std::vector<d
   s.termination = ceres::TerminationTypeToString(summary.termination_type);
   s.converged = summary.termination_type == ceres::CONVERGENCE && std::isfinite(summary.final_cost);
   for (double v : s.parameters) s.converged = s.converged && std::isfinite(v);
+  // A solver that wandered off to non-finite values leaves the (finite) start as the reported model.
+  for (double v : s.parameters)
+    if (!std::isfinite(v)) {
+      s.parameters = initial;
+      s.converged = false;
+      s.cost = std::numeric_limits<double>::infinity();
+      break;
+    }
   return s;
 }
 

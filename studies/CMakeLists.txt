@@ -15,6 +15,8 @@ add_library(deckwake_studies
   study/study_outputs.cpp
   study/run_directory.cpp
   study/run_report.cpp
+  fit/measured_records.cpp
+  cli/fit_command.cpp
   cli/fly_command.cpp
   cli/pilot_command.cpp
   cli/study_commands.cpp

@@ -16,5 +16,6 @@ void AddFlyCommand(CLI::App& app, RunStep& run);
 void AddPilotCommand(CLI::App& app, RunStep& run);
 void AddStudyCommands(CLI::App& app, RunStep& run);
 void AddReplayCommand(CLI::App& app, RunStep& run);
+void AddFitCommands(CLI::App& app, RunStep& run);
 
 }  // namespace deckwake::cli

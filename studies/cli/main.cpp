@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   deckwake::cli::AddPilotCommand(app, run);
   deckwake::cli::AddStudyCommands(app, run);
   deckwake::cli::AddReplayCommand(app, run);
+  deckwake::cli::AddFitCommands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

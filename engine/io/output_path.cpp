@@ -1,0 +1,35 @@
+#include "engine/io/output_path.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include "engine/core/input_error.h"
+
+namespace deckwake::io {
+
+void RequireOutputNotAnInput(const std::string& option, const std::string& output, const std::vector<InputPath>& inputs) {
+  namespace fs = std::filesystem;
+  if (output.empty()) throw InputError(option, "''", "must name a file");
+  std::error_code ec;
+  fs::path out = fs::weakly_canonical(output, ec);
+  if (out.filename().empty()) out = out.parent_path();
+  for (const InputPath& input : inputs) {
+    if (input.path.empty()) continue;
+    if (fs::exists(output, ec) && fs::exists(input.path, ec) && fs::equivalent(output, input.path, ec))
+      throw InputError(option, output, "is the input " + input.path + " (an output never replaces an input)");
+    if (!input.folder) continue;
+    fs::path folder = fs::weakly_canonical(input.path, ec);
+    if (folder.filename().empty()) folder = folder.parent_path();  // "db/" names the folder db
+    // `out` lies inside `folder` when folder is a prefix of it, component by component.
+    auto o = out.begin();
+    bool inside = true;
+    for (auto f = folder.begin(); f != folder.end(); ++f, ++o)
+      if (o == out.end() || *o != *f) {
+        inside = false;
+        break;
+      }
+    if (inside) throw InputError(option, output, "lies inside the input folder " + input.path + " (inputs are never written)");
+  }
+}
+
+}  // namespace deckwake::io

@@ -1,0 +1,85 @@
+#include "studies/fit/measured_records.h"
+
+#include <cmath>
+
+#include "engine/core/format.h"
+#include "engine/core/input_error.h"
+#include "engine/io/csv_table.h"
+
+namespace deckwake::fit {
+namespace {
+
+std::string StripAffixes(std::string name, const std::string& prefix, const std::string& suffix) {
+  if (!prefix.empty() && name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0) name = name.substr(prefix.size());
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    name = name.substr(0, name.size() - suffix.size());
+  return name;
+}
+
+void RequireFirstColumn(const io::CsvTable& table, const char* name) {
+  if (table.columns.size() < 2)
+    throw InputError(table.path + ": header", table.columns.empty() ? "" : table.columns.front(),
+                     std::string("must be '") + name + "' followed by at least one component column");
+  if (table.columns.front() != name)
+    throw InputError(table.path + ":1:1", table.columns.front(), std::string("the first column must be '") + name + "'");
+}
+
+}  // namespace
+
+SeriesRecord ReadSeriesCsv(const std::string& path) {
+  const io::CsvTable table = io::ReadCsvTable(path);
+  RequireFirstColumn(table, "t_s");
+  constexpr std::size_t kMinSamples = 16;
+  if (table.row_count() < kMinSamples)
+    throw InputError(path, std::to_string(table.row_count()) + " samples", "must have at least 16 samples");
+  SeriesRecord r;
+  r.path = path;
+  r.start_s = table.At(0, 0);
+  r.time_step_s = table.At(1, 0) - table.At(0, 0);
+  if (!(r.time_step_s > 0))
+    throw InputError(table.Where(1, 1) + " (t_s)", FormatNumber(table.At(1, 0)),
+                     "time must increase (previous row " + FormatNumber(table.At(0, 0)) + ")");
+  // The step from the whole record, so a slow drift is caught as well as a jump.
+  r.time_step_s = (table.At(table.row_count() - 1, 0) - r.start_s) / static_cast<double>(table.row_count() - 1);
+  for (std::size_t i = 1; i < table.row_count(); ++i) {
+    const double t = table.At(i, 0), previous = table.At(i - 1, 0);
+    if (!(t > previous))
+      throw InputError(table.Where(i, 1) + " (t_s)", FormatNumber(t), "time must increase (previous row " + FormatNumber(previous) + ")");
+    const double expected = r.start_s + static_cast<double>(i) * r.time_step_s;
+    if (std::abs(t - expected) > kUniformSamplingTolerance * r.time_step_s)
+      throw InputError(table.Where(i, 1) + " (t_s)", FormatNumber(t),
+                       "sampling must be uniform: expected " + FormatNumber(expected) + " for a step of " + FormatNumber(r.time_step_s) + " s");
+  }
+  for (std::size_t c = 1; c < table.columns.size(); ++c) {
+    r.components.push_back(StripAffixes(table.columns[c], "", "_mps"));
+    std::vector<double> v(table.row_count());
+    for (std::size_t i = 0; i < table.row_count(); ++i) v[i] = table.At(i, c);
+    r.values.push_back(std::move(v));
+  }
+  return r;
+}
+
+PsdTableRecord ReadPsdCsv(const std::string& path, double degrees_of_freedom) {
+  const io::CsvTable table = io::ReadCsvTable(path);
+  RequireFirstColumn(table, "f_hz");
+  PsdTableRecord r;
+  for (std::size_t c = 1; c < table.columns.size(); ++c) {
+    r.components.push_back(StripAffixes(table.columns[c], "S_", "_per_hz"));
+    fits::MeasuredPsd psd;
+    psd.degrees_of_freedom = degrees_of_freedom;
+    for (std::size_t i = 0; i < table.row_count(); ++i) {
+      const double f = table.At(i, 0), s = table.At(i, c);
+      if (!(f > 0)) throw InputError(table.Where(i, 1) + " (f_hz)", FormatNumber(f), "must be > 0");
+      if (i > 0 && !(f > table.At(i - 1, 0)))
+        throw InputError(table.Where(i, 1) + " (f_hz)", FormatNumber(f), "must be greater than the previous row's " + FormatNumber(table.At(i - 1, 0)));
+      if (!(s >= 0)) throw InputError(table.Where(i, c + 1) + " (" + table.columns[c] + ")", FormatNumber(s), "must be >= 0");
+      psd.frequency_hz.push_back(f);
+      psd.density.push_back(s);
+    }
+    fits::ValidateMeasuredPsd(psd, path + " (" + table.columns[c] + ")");
+    r.psd.push_back(std::move(psd));
+  }
+  return r;
+}
+
+}  // namespace deckwake::fit
