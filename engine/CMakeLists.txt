@@ -3,6 +3,8 @@ add_library(deckwake_engine
   airwake/airwake_model.cpp
   airwake/boundary_layer.cpp
   airwake/database_io.cpp
+  airwake/filter_table_io.cpp
+  airwake/grid_mapping.cpp
   airwake/rectilinear_grid.cpp
   airwake/validity_domain.cpp
   airwake/wind_over_deck.cpp

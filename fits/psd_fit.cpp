@@ -409,9 +409,25 @@ PsdFit FitPsd(const MeasuredPsd& psd, PsdModelChoice choice, bool transverse) {
   // A shape with more parameters than the data has points is not identifiable.
   std::size_t positive = 0;
   for (double s : psd.density) positive += s > 0 ? 1 : 0;
+  // Orders of a family are tried upward; the search stops once two successive orders have not lowered
+  // the family's least BIC (higher orders only add parameters the data do not support).
   std::vector<PsdFit> fits;
-  for (const PsdModelShape& shape : shapes)
-    if (static_cast<std::size_t>(shape.ParameterCount()) < positive) fits.push_back(FitPsdShape(psd, shape));
+  PsdFamily family = shapes.front().family;
+  double family_best_bic = std::numeric_limits<double>::infinity();
+  int orders_without_gain = 0;
+  for (const PsdModelShape& shape : shapes) {
+    if (shape.family != family) family = shape.family, family_best_bic = std::numeric_limits<double>::infinity(), orders_without_gain = 0;
+    if (orders_without_gain >= 2) continue;
+    if (static_cast<std::size_t>(shape.ParameterCount()) >= positive) continue;
+    fits.push_back(FitPsdShape(psd, shape));
+    const PsdFit& f = fits.back();
+    if (f.converged && f.bic < family_best_bic) {
+      family_best_bic = f.bic;
+      orders_without_gain = 0;
+    } else {
+      ++orders_without_gain;
+    }
+  }
   // Order by: passed, then converged, then BIC.
   auto rank = [](const PsdFit& f) { return f.passed ? 0 : (f.converged ? 1 : 2); };
   const auto best = std::min_element(fits.begin(), fits.end(), [&](const PsdFit& a, const PsdFit& b) {

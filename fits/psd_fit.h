@@ -10,7 +10,8 @@
 // Starting values come from the data (variance, low-frequency level, the peak of f S(f)); every
 // rational or peaks order is started from two layouts and the better solution kept. Among the orders of a
 // family the one with the least Bayesian information criterion BIC = N ln(RSS / N) + k ln N is chosen
-// (N points, k parameters, RSS the plain sum of squared log residuals), among converged fits.
+// (N points, k parameters, RSS the plain sum of squared log residuals), among converged fits; orders are
+// tried upward and the search stops once two successive orders have not lowered the least BIC.
 //
 // A fit passes when Ceres converged, the variance ratio (model over data, both integrated over the
 // table's band by the trapezoid rule) lies in [0.8, 1.25], and the fraction of points within +/- 2 dB is

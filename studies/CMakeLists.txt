@@ -16,6 +16,7 @@ add_library(deckwake_studies
   study/run_directory.cpp
   study/run_report.cpp
   fit/measured_records.cpp
+  fit/database_fit.cpp
   cli/fit_command.cpp
   cli/fly_command.cpp
   cli/pilot_command.cpp

@@ -11,7 +11,10 @@
 #include <map>
 #include <utility>
 
+#include "engine/airwake/filter_table_io.h"
+#include "engine/airwake/grid_mapping.h"
 #include "engine/airwake/validity_domain.h"
+#include "engine/core/demand.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
@@ -24,15 +27,6 @@ namespace deckwake::airwake {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kNodeTolerance_m = 1e-6;  // CSV node coordinates must match grid nodes this closely
-
-// Finds `value` on a strictly increasing axis within kNodeTolerance_m; -1 if absent.
-long FindNode(const std::vector<double>& axis, double value) {
-  const auto it = std::lower_bound(axis.begin(), axis.end(), value - kNodeTolerance_m);
-  if (it != axis.end() && std::abs(*it - value) <= kNodeTolerance_m) return it - axis.begin();
-  return -1;
-}
 
 void RequireIncreasing(const std::vector<double>& axis, const std::string& where) {
   if (axis.size() < 2) throw InputError(where, std::to_string(axis.size()) + " nodes", "needs at least 2 nodes");
@@ -48,51 +42,6 @@ void RequireIncreasing(const std::vector<double>& axis, const std::string& where
 // The only units a database is written in (ship.json "units"), read and written from this one table.
 constexpr std::array<std::pair<const char*, const char*>, 4> kDatabaseUnits = {
     {{"length", "m"}, {"velocity", "ratio_to_reference_wind"}, {"frequency", "Hz_full_scale"}, {"psd", "per_Hz_normalised"}}};
-
-// S node indices (x, y, z) of the node `data_index` of a grid in data axes with `data_sizes` nodes per
-// axis: each data axis is an S axis, counted from its far end where the two point opposite ways.
-std::array<std::size_t, 3> SIndexOfDataNode(const frames::DataAxes& axes, const std::array<std::size_t, 3>& data_index,
-                                            const std::array<std::size_t, 3>& data_sizes) {
-  std::array<std::size_t, 3> s{};
-  for (int i = 0; i < 3; ++i)
-    s[axes.SAxisOf(i)] = axes.SignOf(i) > 0 ? data_index[i] : data_sizes[i] - 1 - data_index[i];
-  return s;
-}
-
-// The grid as given in data axes and its mapping to the S grid.
-struct GridMapping {
-  std::array<std::vector<double>, 3> data_axes;  // as in ship.json
-  RectilinearGrid grid_S;
-  const frames::DataAxes* axes = nullptr;
-
-  // S node index of the data-axes node (i0, i1, i2).
-  std::size_t SNode(const std::array<long, 3>& data_index) const {
-    std::array<std::size_t, 3> index{}, sizes{};
-    for (int i = 0; i < 3; ++i) {
-      index[i] = static_cast<std::size_t>(data_index[i]);
-      sizes[i] = data_axes[i].size();
-    }
-    const std::array<std::size_t, 3> s = SIndexOfDataNode(*axes, index, sizes);
-    return grid_S.NodeIndex(s[0], s[1], s[2]);
-  }
-  // Data-axes node of a CSV row's coordinates, or InputError.
-  std::array<long, 3> Locate(const io::CsvTable& t, std::size_t row) const {
-    std::array<long, 3> idx{};
-    for (int i = 0; i < 3; ++i) {
-      idx[i] = FindNode(data_axes[i], t.At(row, i));
-      if (idx[i] < 0) {
-        throw InputError(t.Where(row, i), FormatNumber(t.At(row, i)), "is not a node of grid axis " + std::string(1, char('x' + i)) +
-                                                                 "_m in ship.json");
-      }
-    }
-    return idx;
-  }
-};
-
-std::string DescribeNode(const RectilinearGrid& grid, const frames::DataAxes& axes, std::size_t node) {
-  const Vec3d p = axes.PositionFromS(grid.NodePosition(node));
-  return "(" + FormatNumber(p.x) + ", " + FormatNumber(p.y) + ", " + FormatNumber(p.z) + ")";
-}
 
 void RequireAllNodes(const std::vector<long>& row_of_node, const std::string& path, const RectilinearGrid& grid,
                      const frames::DataAxes& axes) {
@@ -258,10 +207,12 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
                           "validity", "boundary_layer_csv", "configurations"});
   root.RequireFormat(kDatabaseFormatName);
   const double version = root.Number("format_version");
-  if (version != kDatabaseFormatVersion) {
+  if (version != kDatabaseFormatVersion && version != kDatabaseFormatVersionWithoutFits) {
     throw InputError(root.FieldWhere("format_version"), FormatNumber(version),
-                     "unsupported; this deckwake reads version " + std::to_string(kDatabaseFormatVersion));
+                     "unsupported; this deckwake reads versions " + std::to_string(kDatabaseFormatVersionWithoutFits) + " and " +
+                         std::to_string(kDatabaseFormatVersion));
   }
+  const bool with_fits = version == kDatabaseFormatVersion;
 
   ShipDatabase db;
   db.directory = directory;
@@ -344,7 +295,10 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
   if (configs.empty()) throw InputError(root.FieldWhere("configurations"), "[]", "needs at least one configuration");
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const io::JsonObject cj = root.Element("configurations", c);
-    cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv"});
+    if (with_fits)
+      cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv", "fits_json"});
+    else
+      cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv"});
     Configuration config;
     config.name = cj.String("name");
     config.wind_kt = cj.PositiveNumber("wind_kt");
@@ -353,6 +307,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
     config.sideslip_reach_deg = cj.NumberOr("sideslip_reach_deg", db.validity.max_interpolation_gap_deg);
     config.mean_csv = cj.String("mean_csv");
     config.psd_csv = cj.String("psd_csv");
+    if (with_fits) config.fits_json = cj.StringOr("fits_json", "");
     if (config.beta_deg <= -180 || config.beta_deg > 180) {
       throw InputError(cj.FieldWhere("beta_deg"), FormatNumber(config.beta_deg), "must lie in (-180, 180]");
     }
@@ -372,6 +327,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
     }
     LoadMean(config, (dir / config.mean_csv).string(), map);
     LoadPsd(config, (dir / config.psd_csv).string(), map);
+    if (!config.fits_json.empty()) config.filters = LoadFilterTable((dir / config.fits_json).string(), map, db, config);
     // The ship's own effect (seed 000 sec. 3.2): Delta = Um - f(h) e_rel, with the free stream
     // horizontal in W and expressed in the configuration's banked ship frame.
     const ship::ShipPose banked = ship::ShipPose::AtRest(db.geometry.deck_height_m, units::DegToRad(config.phi_deg));
@@ -447,22 +403,41 @@ void RequireNewDatabaseDirectory(const std::string& directory) {
   }
 }
 
-void WriteShipDatabase(const ShipDatabase& db, const std::string& directory) {
+namespace {
+
+// A database folder written whole or not at all: files go to a staging folder of our own (process id in
+// the name) beside the target, renamed onto it when complete; a failure removes the staging folder.
+template <typename WriteInto>
+void WriteDatabaseFolder(const std::string& directory, WriteInto write_into) {
   RequireNewDatabaseDirectory(directory);
   // "db/" and "db" name the same folder; the staging folder must be its sibling, not inside it.
   fs::path target = fs::path(directory).lexically_normal();
   if (!target.has_filename()) target = target.parent_path();
-  // A staging folder of our own (process id in the name), renamed onto the target when complete.
   const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
   if (fs::exists(staging)) throw InputError(staging.string(), "", "exists (left by an interrupted run?); remove it first");
   std::error_code ec;
   fs::create_directories(staging, ec);
   if (ec) throw InputError(staging.string(), "", "cannot be created: " + ec.message());
   try {
+    write_into(staging);
+    if (fs::exists(target)) fs::remove(target);  // an empty directory only (checked above)
+    fs::rename(staging, target, ec);
+    if (ec) throw InputError(target.string(), "", "could not be put in place: " + ec.message());
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    throw;
+  }
+}
+
+}  // namespace
+
+void WriteShipDatabase(const ShipDatabase& db, const std::string& directory) {
+  WriteDatabaseFolder(directory, [&](const fs::path& staging) {
     using ordered = nlohmann::ordered_json;
     ordered j;
     j["format"] = kDatabaseFormatName;
-    j["format_version"] = kDatabaseFormatVersion;
+    j["format_version"] = kDatabaseFormatVersionWithoutFits;
     j["name"] = db.name;
     j["description"] = db.description;
     j["synthetic"] = db.synthetic;
@@ -541,14 +516,38 @@ void WriteShipDatabase(const ShipDatabase& db, const std::string& directory) {
       }
       WriteFile(staging / c.psd_csv, psd);
     }
-    if (fs::exists(target)) fs::remove(target);  // an empty directory only (checked above)
-    fs::rename(staging, target, ec);
-    if (ec) throw InputError(target.string(), "", "could not be put in place: " + ec.message());
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    throw;
+  });
+}
+
+void WriteFittedDatabase(const ShipDatabase& db, const std::vector<FittedConfiguration>& fitted, const std::string& directory) {
+  DECKWAKE_DEMAND(fitted.size() == db.configurations.size());
+  const fs::path source(db.directory);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(io::ReadJsonFile((source / "ship.json").string()).dump());
+  // Every file ship.json names, copied as it is; a fits file name that one of them already uses gets a suffix.
+  std::vector<std::string> named{j["boundary_layer_csv"].get<std::string>()};
+  for (const auto& c : j["configurations"]) {
+    named.push_back(c["mean_csv"].get<std::string>());
+    named.push_back(c["psd_csv"].get<std::string>());
   }
+  WriteDatabaseFolder(directory, [&](const fs::path& staging) {
+    for (const std::string& file : named) {
+      const fs::path to = staging / file;
+      if (fs::exists(to)) continue;  // two configurations may share a table
+      fs::create_directories(to.parent_path());
+      std::error_code ec;
+      fs::copy_file(source / file, to, ec);
+      if (ec) throw InputError((source / file).string(), "", "could not be copied: " + ec.message());
+    }
+    j["format_version"] = kDatabaseFormatVersion;
+    for (std::size_t c = 0; c < db.configurations.size(); ++c) {
+      std::string name = "fits_" + db.configurations[c].name + ".json";
+      while (std::find(named.begin(), named.end(), name) != named.end()) name = "fitted_" + name;
+      named.push_back(name);
+      j["configurations"][c]["fits_json"] = name;
+      WriteFile(staging / name, FilterTableJson(db, db.configurations[c], fitted[c]));
+    }
+    WriteFile(staging / "ship.json", j.dump(2) + "\n");
+  });
 }
 
 }  // namespace deckwake::airwake

@@ -3,12 +3,16 @@
 // tables. Loading validates everything before anything is returned, so a caller either gets a
 // complete database or an InputError naming the file, line/column or field, the value and the rule.
 #include <string>
+#include <vector>
 
 #include "engine/airwake/ship_database.h"
 
 namespace deckwake::airwake {
 
-inline constexpr int kDatabaseFormatVersion = 1;
+/// Version 2 adds the spectral filters of `deckwake db fit` (a `fits_json` per configuration); version 1
+/// files still load. `db synth` writes version 1 (no fits).
+inline constexpr int kDatabaseFormatVersion = 2;
+inline constexpr int kDatabaseFormatVersionWithoutFits = 1;
 inline constexpr const char* kDatabaseFormatName = "deckwake-ship-database";
 
 /// Loads and validates the database in `directory`. @throws InputError.
@@ -22,5 +26,13 @@ void RequireNewDatabaseDirectory(const std::string& directory);
 /// directory. Files are written under temporary names and renamed into place only when all are
 /// complete, so a failure leaves no partial database. Output is byte-deterministic.
 void WriteShipDatabase(const ShipDatabase& database, const std::string& directory);
+
+struct FittedConfiguration;
+
+/// Writes a copy of the database loaded from `database.directory` with the fitted filters added:
+/// every file ship.json names is copied byte for byte, ship.json gains format_version 2 and a
+/// `fits_json` per configuration, and each configuration's fits file is written. Staged and renamed
+/// like WriteShipDatabase; the source folder is never written. `fitted` has one entry per configuration.
+void WriteFittedDatabase(const ShipDatabase& database, const std::vector<FittedConfiguration>& fitted, const std::string& directory);
 
 }  // namespace deckwake::airwake

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "engine/airwake/rectilinear_grid.h"
 #include "engine/core/vec3.h"
 #include "engine/frames/data_axes.h"
+#include "engine/turbulence/spectral_filter.h"
 
 namespace deckwake::airwake {
 
@@ -47,6 +50,27 @@ struct PsdTable {
   }
 };
 
+/// A node's spectral filter for one component (seed 001): the filter of its group of alike nodes and
+/// the gain that restores the node's own level.
+struct NodeFilter {
+  std::uint32_t filter = 0;  ///< index into FilterTable::filters
+  double gain = 1;           ///< [-] output factor, sqrt(node variance / group filter variance)
+  bool passed = false;       ///< the node's own fit passed (fits/psd_fit.h); filters refuse a failed node
+  std::string failure;       ///< why it failed (empty when passed)
+};
+
+/// The spectral filters of one configuration (format version 2, `fits_json`), written by `deckwake db
+/// fit`: continuous-time filters of the normalised fluctuations u / V_c at the configuration's speed.
+struct FilterTable {
+  std::string path;                 ///< the fits file, for messages
+  double degrees_of_freedom = 0;    ///< [-] of the PSD estimates the fits were judged against
+  double group_tolerance_db = 0;    ///< [dB] rms shape difference within which nodes share a filter
+  std::vector<turbulence::ContinuousFilter> filters;
+  std::vector<NodeFilter> node;     ///< (node_count x 3), S components
+
+  const NodeFilter& At(std::size_t s_node, int component) const { return node[s_node * 3 + static_cast<std::size_t>(component)]; }
+};
+
 struct Configuration {
   std::string name;
   double wind_kt = 0;            ///< [kt] wind-tunnel (relative) wind speed at the reference height
@@ -59,6 +83,8 @@ struct Configuration {
   std::vector<Vec3d> ship_effect_S;  ///< [-] the ship's own effect Um - f(h) e_rel (seed 000 sec. 3.2);
                                      ///< symmetrised at beta 0 and 180 in mirror-symmetric databases
   PsdTable psd;                      ///< as tabulated (symmetrised likewise)
+  std::string fits_json;             ///< file name of the filter table (format version 2), empty if none
+  std::optional<FilterTable> filters;
 };
 
 /// Rules applied to whatever configurations the database holds (engine/airwake/validity_domain.h).

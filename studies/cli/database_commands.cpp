@@ -1,4 +1,4 @@
-// `deckwake db synth | info | check`.
+// `deckwake db synth | info | check | fit`.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -6,6 +6,11 @@
 #include <string>
 
 #include "engine/airwake/database_io.h"
+#include "engine/airwake/filter_table_io.h"
+#include "engine/core/format.h"
+#include "engine/core/input_error.h"
+#include "engine/io/output_path.h"
+#include "studies/fit/database_fit.h"
 #include "engine/airwake/validity_domain.h"
 #include "engine/core/units.h"
 #include "studies/cli/commands.h"
@@ -43,6 +48,13 @@ void PrintInfo(const airwake::ShipDatabase& db) {
   for (const auto& c : db.configurations) {
     std::printf("  %-16s %8g %9g %8g %10g %6zu  %.4g .. %.4g\n", c.name.c_str(), c.wind_kt, c.beta_deg, c.phi_deg,
                 c.sideslip_reach_deg, c.psd.frequency_count(), c.psd.frequency_hz.front(), c.psd.frequency_hz.back());
+  }
+  for (const auto& c : db.configurations) {
+    if (!c.filters) continue;
+    std::size_t failed = 0;
+    for (const auto& nf : c.filters->node) failed += nf.passed ? 0 : 1;
+    std::printf("filters       %-16s %zu spectral filters for %zu node components (%zu failed fits), %s\n", c.name.c_str(),
+                c.filters->filters.size(), c.filters->node.size(), failed, c.fits_json.c_str());
   }
   std::printf("validity      %s, interpolation across gaps <= %g deg\n",
               db.validity.mirror_symmetric ? "mirror-symmetric (beta < 0 by mirror image)" : "not mirror-symmetric",
@@ -124,6 +136,53 @@ void AddDatabaseCommands(CLI::App& app, RunStep& run) {
       const airwake::ShipDatabase db = airwake::LoadShipDatabase(check_dir);
       std::printf("ok: %s: %zu configurations, %zu grid nodes, all tables valid\n", check_dir.c_str(),
                   db.configurations.size(), db.grid.node_count());
+      return 0;
+    };
+  });
+
+  static std::string fit_dir, fit_out;
+  static fit::DatabaseFitOptions fit_options;
+  CLI::App* fit = db->add_subcommand("fit", "Fit a spectral filter to every node and component; write a new, fitted database");
+  fit->add_option("DB", fit_dir, "Database directory (never modified)")->required();
+  fit->add_option("--out", fit_out, "New directory for the fitted database")->required();
+  fit->add_option("--dof", fit_options.degrees_of_freedom,
+                  "Chi-square degrees of freedom of the tables' PSD estimates (28.5 for the shipped synthetic tables)")
+      ->required();
+  fit->add_option("--group-tolerance-db", fit_options.group_tolerance_db,
+                  "Nodes whose spectral shapes differ by at most this rms share a filter (0: one filter per node)")
+      ->capture_default_str();
+  fit->callback([&run] {
+    run = [] {
+      if (!(fit_options.degrees_of_freedom > 0) || !std::isfinite(fit_options.degrees_of_freedom))
+        throw InputError("--dof", FormatNumber(fit_options.degrees_of_freedom), "must be a finite number > 0");
+      if (!(fit_options.group_tolerance_db >= 0) || !std::isfinite(fit_options.group_tolerance_db))
+        throw InputError("--group-tolerance-db", FormatNumber(fit_options.group_tolerance_db), "must be a finite number >= 0");
+      io::RequireOutputNotAnInput("--out", fit_out, {{fit_dir, true}});
+      airwake::RequireNewDatabaseDirectory(fit_out);
+      const airwake::ShipDatabase db = airwake::LoadShipDatabase(fit_dir);
+      const std::vector<airwake::FittedConfiguration> fitted = fit::FitDatabase(db, fit_options);
+      airwake::WriteFittedDatabase(db, fitted, fit_out);
+      std::printf("deckwake db fit: %s%s -> %s (rational fits, %.1f degrees of freedom, filters shared within %g dB)\n",
+                  db.name.c_str(), db.synthetic ? " [SYNTHETIC database]" : "", fit_out.c_str(), fit_options.degrees_of_freedom,
+                  fit_options.group_tolerance_db);
+      for (std::size_t c = 0; c < fitted.size(); ++c) {
+        const nlohmann::json& s = fitted[c].summary;
+        std::printf("  %-16s %5zu fits: %5zu passed, %3zu failed; %4zu filters; within 2 dB median %.1f %%, min %.1f %% (floor %.1f %%); "
+                    "variance ratio %.3f..%.3f\n",
+                    db.configurations[c].name.c_str(), s["fits"].get<std::size_t>(), s["passed"].get<std::size_t>(),
+                    s["failed"].get<std::size_t>(), s["filters"].get<std::size_t>(), 100 * s["within_2db_fraction_median"].get<double>(),
+                    100 * s["within_2db_fraction_min"].get<double>(), 100 * s["within_2db_floor"].get<double>(),
+                    s["variance_ratio_min"].get<double>(), s["variance_ratio_max"].get<double>());
+        std::size_t listed = 0;
+        for (const auto& f : s["failed_nodes"]) {
+          if (listed++ == 10) {
+            std::printf("    ... and %zu more (all in %s)\n", s["failed_nodes"].size() - 10, ("fits_" + db.configurations[c].name + ".json").c_str());
+            break;
+          }
+          std::printf("    failed: node (%g, %g, %g) %s: %s\n", f["x_m"].get<double>(), f["y_m"].get<double>(), f["z_m"].get<double>(),
+                      f["component_S"].get<std::string>().c_str(), f["failure"].get<std::string>().c_str());
+        }
+      }
       return 0;
     };
   });
