@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "fits/spectral_filter_realization.h"
 #include "tests/support/deckwake_process.h"
 #include "tests/support/temporary_directory.h"
+#include "tests/support/test_database.h"
 
 namespace deckwake {
 namespace {
@@ -209,6 +211,51 @@ TEST(FitCommand, RefusesToReplaceItsInputAndNeedsDofForATable) {
   const auto r2 = RunDeckwake("fit psd --psd " + dir.Sub("psd.csv") + " --out " + dir.Sub("fit.json"));
   EXPECT_EQ(r2.exit_code, 1);
   EXPECT_NE(r2.output.find("--dof"), std::string::npos) << r2.output;
+}
+
+TEST(DbFitCommand, WritesANewFittedDatabaseAndNeverTouchesItsInput) {
+  testing::TemporaryDirectory dir;
+  const std::string db = testing::WriteTestDatabase(dir.Sub("db"));
+  std::map<std::string, std::string> before;
+  for (const auto& e : std::filesystem::directory_iterator(db)) before[e.path().filename().string()] = testing::ReadFile(e.path().string());
+  const auto r = RunDeckwake("db fit " + db + " --dof 28 --out " + dir.Sub("fitted"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("v50_b0"), std::string::npos) << r.output;
+  // The input is as it was; the output holds every input file, byte for byte, and the fits.
+  for (const auto& [name, text] : before) {
+    EXPECT_EQ(testing::ReadFile(db + "/" + name), text) << name;
+    if (name != "ship.json") {
+      EXPECT_EQ(testing::ReadFile(dir.Sub("fitted/" + name)), text) << name;
+    }
+  }
+  const nlohmann::json ship = nlohmann::json::parse(testing::ReadFile(dir.Sub("fitted/ship.json")));
+  EXPECT_EQ(ship["format_version"], 2);
+  EXPECT_EQ(ship["configurations"][0]["fits_json"], "fits_v50_b0.json");
+  EXPECT_EQ(RunDeckwake("db check " + dir.Sub("fitted")).exit_code, 0);
+  // The same input gives the same bytes.
+  ASSERT_EQ(RunDeckwake("db fit " + db + " --dof 28 --out " + dir.Sub("again")).exit_code, 0);
+  for (const auto& e : std::filesystem::directory_iterator(dir.Sub("fitted")))
+    EXPECT_EQ(testing::ReadFile(e.path().string()), testing::ReadFile(dir.Sub("again/" + e.path().filename().string()))) << e.path();
+  // Refused before any work: an output inside the input, an existing folder, no --dof.
+  const auto inside = RunDeckwake("db fit " + db + " --dof 28 --out " + db + "/fitted");
+  EXPECT_EQ(inside.exit_code, 1);
+  EXPECT_NE(inside.output.find("inside the input folder"), std::string::npos) << inside.output;
+  EXPECT_FALSE(std::filesystem::exists(db + "/fitted"));
+  EXPECT_EQ(RunDeckwake("db fit " + db + " --dof 28 --out " + dir.Sub("fitted")).exit_code, 1);
+  EXPECT_NE(RunDeckwake("db fit " + db + " --out " + dir.Sub("x")).exit_code, 0);
+}
+
+TEST(DbFitCommand, AMalformedFitsFileIsRefusedWithItsField) {
+  testing::TemporaryDirectory dir;
+  const std::string db = testing::WriteTestDatabase(dir.Sub("db"));
+  ASSERT_EQ(RunDeckwake("db fit " + db + " --dof 28 --out " + dir.Sub("fitted")).exit_code, 0);
+  nlohmann::json fits = nlohmann::json::parse(testing::ReadFile(dir.Sub("fitted/fits_v25_b0.json")));
+  fits["filters"][0]["A"][0] = 1.0;  // an unstable first-order filter
+  testing::WriteFile(dir.Sub("fitted/fits_v25_b0.json"), fits.dump());
+  const auto r = RunDeckwake("db check " + dir.Sub("fitted"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("fits_v25_b0.json: /filters/0/A"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stable"), std::string::npos) << r.output;
 }
 
 }  // namespace
