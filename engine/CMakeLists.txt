@@ -4,6 +4,7 @@ add_library(deckwake_engine
   airwake/boundary_layer.cpp
   airwake/database_io.cpp
   airwake/filter_table_io.cpp
+  airwake/filter_turbulence.cpp
   airwake/grid_mapping.cpp
   airwake/rectilinear_grid.cpp
   airwake/validity_domain.cpp

@@ -20,7 +20,7 @@ namespace deckwake::cli {
 namespace {
 
 struct WakeOptions {
-  std::string database, at, out, psd_out, ship_motion, psd_mode = "interpolated";
+  std::string database, at, out, psd_out, ship_motion, psd_mode = "interpolated", turbulence = "cosines";
   double wind_kt = 0, beta_deg = 0, phi_deg = 0, ship_speed_kt = 0;
   double duration_s = 60, rate_hz = 20, min_frequency_hz = 0, max_frequency_hz = 0;
   std::uint64_t seed = 1;
@@ -47,6 +47,7 @@ int RunWake(const WakeOptions& o) {
   request.min_frequency_hz = o.min_frequency_hz;
   request.max_frequency_hz = o.max_frequency_hz;
   request.psd_mode = psd_mode;
+  request.method = static_cast<turbulence::TurbulenceMethod>(ChoiceIndex("--turbulence", o.turbulence, {"cosines", "filters"}));
   if (!o.ship_motion.empty()) request.motion = ship::ShipMotion::Load(o.ship_motion);
 
   const airwake::ShipDatabase db = airwake::LoadShipDatabase(o.database);
@@ -109,9 +110,13 @@ int RunWake(const WakeOptions& o) {
               std::sqrt(sum2[1] / n - sum[1] * sum[1] / (n * n)), std::sqrt(sum2[2] / n - sum[2] * sum[2] / (n * n)));
   std::printf("  target PSD std   u %8.3f  v %8.3f  w %8.3f m/s  (integral over %.3g..%.3g Hz)\n", std::sqrt(target[0]),
               std::sqrt(target[1]), std::sqrt(target[2]), history.psd_frequency_hz.front(), history.psd_frequency_hz.back());
-  std::printf("  %zu samples at %g Hz, %zu cosine terms per component over %.3g..%.3g Hz, seed %llu\n",
-              history.samples.size(), o.rate_hz, history.synthesis.term_count, history.synthesis.min_frequency_hz,
-              history.synthesis.max_frequency_hz, static_cast<unsigned long long>(o.seed));
+  if (request.method == turbulence::TurbulenceMethod::kFilters)
+    std::printf("  %zu samples at %g Hz, spectral filters (white noise through the fitted filters), seed %llu\n",
+                history.samples.size(), o.rate_hz, static_cast<unsigned long long>(o.seed));
+  else
+    std::printf("  %zu samples at %g Hz, %zu cosine terms per component over %.3g..%.3g Hz, seed %llu\n",
+                history.samples.size(), o.rate_hz, history.synthesis.term_count, history.synthesis.min_frequency_hz,
+                history.synthesis.max_frequency_hz, static_cast<unsigned long long>(o.seed));
   std::printf("  wrote %s%s%s\n", o.out.c_str(), o.psd_out.empty() ? "" : " and ", o.psd_out.c_str());
   return 0;
 }
@@ -136,6 +141,8 @@ void AddWakeCommand(CLI::App& app, RunStep& run) {
   wake->add_option("--f-min-hz", o.min_frequency_hz, "Lowest synthesised frequency [Hz] (default: 1/duration, or the tables' lowest inside the volume)");
   wake->add_option("--f-max-hz", o.max_frequency_hz, "Highest synthesised frequency [Hz] (default: table top or Nyquist)");
   wake->add_option("--psd-mode", o.psd_mode, "interpolated (seed 000 sec. 3.1) or zones (real-time, sec. 5)")->capture_default_str();
+  wake->add_option("--turbulence", o.turbulence, "cosines (seed 000 sec. 3.1 b) or filters (seed 001; a database fitted by db fit)")
+      ->capture_default_str();
   wake->add_option("--out", o.out, "Time-history CSV to write")->required();
   wake->add_option("--psd-out", o.psd_out, "Target PSD CSV at the point (f_hz,S_u,S_v,S_w)");
   wake->callback([&run] { run = [] { return RunWake(o); }; });

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "engine/airwake/filter_turbulence.h"
 #include "engine/core/input_error.h"
 #include "engine/core/interpolation.h"
 #include "engine/core/units.h"
@@ -120,10 +122,17 @@ PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, con
     set_interpolated(out.initial_state, pose0);
   }
 
+  const bool filters = r.method == turbulence::TurbulenceMethod::kFilters;
+  if (filters && r.psd_mode == PsdMode::kZones)
+    throw InputError("--psd-mode", "zones", "applies to --turbulence cosines only (filters follow the nodes' own spectra)");
+  std::optional<airwake::FilterTurbulence> filter_turbulence;
+  if (filters) filter_turbulence.emplace(model, out.initial_state, airwake::FilterTurbulence::Options{o.time_step_s, r.seed, r.trial_id, 1, false});
+
   const bool moving = !r.motion.IsStatic();
   const std::size_t n = static_cast<std::size_t>(samples_d);
   out.samples.resize(n);
   double fluctuation[3];
+  Vec3d filtered[1];
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) / r.rate_hz;
     airwake::WakeState state = out.initial_state;
@@ -134,7 +143,12 @@ PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, con
       if (r.psd_mode == PsdMode::kInterpolated) set_interpolated(state, pose);
     }
     const airwake::MeanSample mean = model.Mean(state, r.p_SQ_S, stencil, pose);
-    synth.Step(fluctuation);
+    if (filters) {
+      filter_turbulence->Step(state, {&r.p_SQ_S, 1}, {&stencil, 1}, pose, filtered);
+      for (int i = 0; i < 3; ++i) fluctuation[i] = filtered[0][i];
+    } else {
+      synth.Step(fluctuation);
+    }
     PointWakeSample& s = out.samples[k];
     s.t_s = t;
     s.mean_S = mean.va_S;

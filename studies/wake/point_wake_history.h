@@ -9,6 +9,7 @@
 #include "engine/airwake/airwake_model.h"
 #include "engine/ship/ship_motion.h"
 #include "engine/turbulence/sum_of_cosines.h"
+#include "engine/turbulence/turbulence_method.h"
 
 namespace deckwake::wake {
 
@@ -30,6 +31,7 @@ struct PointWakeRequest {
   double min_frequency_hz = 0;      ///< [Hz] 0: chosen (docs/turbulence_synthesis.md)
   double max_frequency_hz = 0;      ///< [Hz] 0: chosen
   PsdMode psd_mode = PsdMode::kInterpolated;
+  turbulence::TurbulenceMethod method = turbulence::TurbulenceMethod::kCosines;  ///< filters: a fitted database
 };
 
 struct PointWakeSample {
@@ -48,7 +50,8 @@ struct PointWakeHistory {
 };
 
 /// @throws InputError for an invalid request (non-positive duration or rate, a motion history too
-///   short for the duration, synthesis options out of range).
+///   short for the duration, synthesis options out of range; filters on a database without fits, or
+///   with a failed fit at a node the point uses; filters with zones).
 PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, const PointWakeRequest& request);
 
 }  // namespace deckwake::wake

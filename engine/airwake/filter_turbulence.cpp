@@ -1,0 +1,177 @@
+#include "engine/airwake/filter_turbulence.h"
+
+#include "engine/airwake/grid_mapping.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/demand.h"
+#include "engine/core/input_error.h"
+#include "engine/core/units.h"
+#include "engine/turbulence/von_karman_filter.h"
+
+namespace deckwake::airwake {
+namespace {
+
+constexpr std::uint32_t kAtmosphereForms = 5;  ///< u: long, trans; v: long, trans; w: trans
+constexpr std::uint32_t kStationarySlotBit = 0x80000000u;
+constexpr const char* kComponentNames[3] = {"u", "v", "w"};
+
+double ProcessVariance(const turbulence::DiscreteFilter& d) {
+  double v = 0;
+  for (int k = 0; k < d.order; ++k) {
+    double cf = 0;
+    for (int i = 0; i < d.order; ++i) cf += d.C[i] * d.stationary[i * turbulence::kMaxFilterOrder + k];
+    v += cf * cf;
+  }
+  return v;
+}
+
+}  // namespace
+
+FilterTurbulence::FilterTurbulence(const AirwakeModel& model, const WakeState& state, const Options& options)
+    : model_(model), options_(options) {
+  const ShipDatabase& db = model.database();
+  for (int k = 0; k < state.answer.count; ++k) {
+    const Configuration& c = db.configurations[state.answer.weights[k].configuration];
+    if (!c.filters)
+      throw InputError("--turbulence filters", c.name,
+                       "configuration has no spectral filters: fit the database first (deckwake db fit " + db.directory + " --out DIR)");
+  }
+  std::uint32_t key = 0;
+  for (const Configuration& c : db.configurations) {
+    config_offset_.push_back(key);
+    key += 2u * static_cast<std::uint32_t>(c.filters ? c.filters->filters.size() : 0);  // plain and mirrored
+  }
+  wake_keys_ = key;
+  DECKWAKE_DEMAND_MSG(wake_keys_ + kAtmosphereForms < (1u << 19), "too many filters for the Philox slot layout");
+  const int point_slots = options.identical_phases ? 1 : options.point_count;
+  DECKWAKE_DEMAND(point_slots >= 1 && point_slots < (1 << 11));
+  index_.assign(static_cast<std::size_t>(point_slots) * (wake_keys_ + kAtmosphereForms), -1);
+  // Room for every process a trial could plausibly use, so that Step() does not allocate.
+  processes_.reserve(std::min<std::size_t>(index_.size(), 4096));
+}
+
+template <typename MakeFilter>
+FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t key, const MakeFilter& make_filter) {
+  int& index = index_[static_cast<std::size_t>(point_slot) * (wake_keys_ + kAtmosphereForms) + key];
+  if (index < 0) {
+    Process p;
+    p.filter = make_filter();
+    p.slot = (static_cast<std::uint32_t>(point_slot) << 20) | key;
+    p.variance = ProcessVariance(p.filter);
+    double z[turbulence::kMaxFilterOrder];
+    turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot | kStationarySlotBit, step_, p.filter.order, z);
+    for (int i = 0; i < p.filter.order; ++i)
+      for (int j = 0; j < p.filter.order; ++j) p.state[i] += p.filter.stationary[i * turbulence::kMaxFilterOrder + j] * z[j];
+    for (int i = 0; i < p.filter.order; ++i) p.output += p.filter.C[i] * p.state[i];
+    index = static_cast<int>(processes_.size());
+    processes_.push_back(p);
+  }
+  return processes_[static_cast<std::size_t>(index)];
+}
+
+void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, std::span<const PointStencil> stencils,
+                            const ship::ShipPose& pose, std::span<Vec3d> out) {
+  DECKWAKE_DEMAND(p_S.size() == static_cast<std::size_t>(options_.point_count) && stencils.size() == p_S.size() && out.size() == p_S.size());
+  const ShipDatabase& db = model_.database();
+  const double speed = state.relative.speed_mps;
+  // Per point and component: the weighted processes of this step (at most 8 nodes x the answering
+  // configurations, plus 2 atmosphere forms).
+  constexpr int kMaxTerms = 8 * DomainAnswer::kMaxWeights + 2;
+  struct Term {
+    int process;
+    double weight;
+  };
+  for (std::size_t q = 0; q < p_S.size(); ++q) {
+    const int point_slot = options_.identical_phases ? 0 : static_cast<int>(q);
+    const PointStencil& stencil = stencils[q];
+    for (int i = 0; i < 3; ++i) {
+      Term terms[kMaxTerms];
+      int count = 0;
+      auto add = [&](int process, double weight) {
+        for (int t = 0; t < count; ++t)
+          if (terms[t].process == process) {
+            terms[t].weight += weight;
+            return;
+          }
+        DECKWAKE_DEMAND(count < kMaxTerms);
+        terms[count++] = {process, weight};
+      };
+      double ship_share_total = 0;
+      for (int k = 0; k < state.answer.count; ++k) {
+        const ConfigurationWeight& cw = state.answer.weights[k];
+        const int m = cw.mirrored ? 1 : 0;
+        const double share = stencil.ship_share[m];
+        ship_share_total += cw.weight * share;
+        if (share == 0.0 || speed <= 0.0) continue;
+        const Configuration& config = db.configurations[cw.configuration];
+        const FilterTable& table = *config.filters;
+        const double v_c = units::KnotsToMps(config.wind_kt);
+        const CellWeights& cell = stencil.cell[m];
+        for (int n = 0; n < 8; ++n) {
+          if (cell.weight[n] == 0.0) continue;
+          const NodeFilter& nf = table.At(cell.node[n], i);
+          if (!nf.passed)
+            throw InputError(table.path + ": node " + DescribeNode(db.grid, db.data_axes, cell.node[n]) + " component " + kComponentNames[i] +
+                                 " (S axes)",
+                             nf.failure, "its fit failed, so its filter is not used; refit the database or use --turbulence cosines");
+          const std::uint32_t key = config_offset_[cw.configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
+          const Process& p = Use(point_slot, key, [&] {
+            // Strouhal similarity: time compressed by V / V_c, output scaled by sqrt(V V_c).
+            return turbulence::Discretise(table.filters[nf.filter], options_.time_step_s, speed / v_c, std::sqrt(speed * v_c));
+          });
+          add(static_cast<int>(&p - processes_.data()), cw.weight * share * cell.weight[n] * nf.gain * nf.gain);
+        }
+      }
+      // The atmosphere's share (outside the grid, in the transition, or where the rules give the ship less).
+      const double atmosphere_share = 1.0 - ship_share_total;
+      if (std::abs(atmosphere_share) > 1e-12) {
+        const AtmosphereSpectrum atm = model_.AtmosphereAt(state, pose.HeightAboveSea(p_S[q]));
+        // Forms: 0 u-longitudinal, 1 u-transverse, 2 v-longitudinal, 3 v-transverse, 4 w-transverse.
+        auto form = [&](std::uint32_t f, int vk_component, double split) {
+          if (split == 0.0) return;
+          const bool transverse = vk_component > 0;
+          const Process& p = Use(point_slot, wake_keys_ + f, [&] {
+            const double sigma = atm.row.intensity[vk_component] * atm.u_mean_mps;
+            const double t = turbulence::VonKarmanTimeScale(transverse, atm.row.length_m[vk_component], atm.convection_mps);
+            return turbulence::Discretise(turbulence::VonKarmanFilter(transverse), options_.time_step_s, 1.0 / t, sigma * std::sqrt(t));
+          });
+          add(static_cast<int>(&p - processes_.data()), atmosphere_share * split);
+        };
+        const double c2 = atm.cos_beta * atm.cos_beta, s2 = atm.sin_beta * atm.sin_beta;
+        if (i == 0) form(0, 0, c2), form(1, 1, s2);
+        if (i == 1) form(2, 0, s2), form(3, 1, c2);
+        if (i == 2) form(4, 2, 1.0);
+      }
+      // Independent processes add in power; negative weights are dropped and the rest rescaled to the
+      // target variance (see the header).
+      double target = 0, positive = 0;
+      for (int t = 0; t < count; ++t) {
+        const double v = terms[t].weight * processes_[static_cast<std::size_t>(terms[t].process)].variance;
+        target += v;
+        if (terms[t].weight > 0) positive += v;
+      }
+      double value = 0;
+      if (target > 0 && positive > 0) {
+        const double scale = target < positive ? std::sqrt(target / positive) : 1.0;
+        for (int t = 0; t < count; ++t)
+          if (terms[t].weight > 0) value += std::sqrt(terms[t].weight) * processes_[static_cast<std::size_t>(terms[t].process)].output;
+        value *= scale;
+      }
+      out[q][i] = value;
+    }
+  }
+  // Advance every active process with this step's noise.
+  ++step_;
+  double z[turbulence::kMaxFilterOrder];
+  for (Process& p : processes_) {
+    turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot, step_, p.filter.order, z);
+    turbulence::StepFilter(p.filter, p.state, z);  // returns the old output; the new one is C x
+    double y = 0;
+    for (int k = 0; k < p.filter.order; ++k) y += p.filter.C[k] * p.state[k];
+    p.output = y;
+  }
+}
+
+}  // namespace deckwake::airwake

@@ -1,0 +1,79 @@
+#pragma once
+// Turbulence from spectral filters (seed 001, "Database Implementation Issues"), the alternative to the
+// sum of cosines (engine/turbulence/sum_of_cosines.h) for a database fitted by `deckwake db fit`.
+//
+// Blending rule. The cosine method synthesises the point's target PSD, a weighted sum of node PSDs
+// (configuration weight x ship share x trilinear weight, Strouhal-scaled) plus the atmosphere's share.
+// Filter outputs cannot be mixed like densities, but independent processes can: with y_g independent
+// processes of PSD S_g, sum_g sqrt(W_g) y_g has the PSD sum_g W_g S_g exactly, for W_g >= 0. So:
+// - every (configuration, mirror image, shared filter) is one process, Strouhal-scaled for the trial's
+//   relative wind (time compressed by V / V_c, output scaled by sqrt(V V_c));
+// - a point's weight on a process is the sum over the cell nodes using that filter of
+//   configuration weight x ship share x trilinear weight x node gain^2 (nodes whose spectra are alike
+//   share a filter, so a point moving between cells keeps its processes and its signal stays continuous);
+// - the atmosphere's share drives von Karman filters (engine/turbulence/von_karman_filter.h) with the
+//   boundary layer's sigma, L and U at the point's height, split onto the S axes as the cosine method
+//   splits the spectra (c^2 and s^2 of the relative wind's sideslip);
+// - extrapolation can make weights negative, which no combination of independent processes can do:
+//   negative weights are dropped and the others scaled by one factor so that the variance equals the
+//   target's (sum of W_g times each process's variance); the spectral shape then follows the positive
+//   contributions only. A target variance <= 0 gives no turbulence, as the cosine method clips it.
+// Processes start from their stationary state the first step they are used and are advanced every step
+// after that. Philox slots: (point slot << 20) | process key; with identical phases every point uses point
+// slot 0 and so shares the processes (each point keeps its own weights), with independent phases each
+// point has its own.
+//
+// Both methods reproduce the same target PSD inside the tables' band; outside it the filters continue the
+// fitted model where the tables (and so the cosines) stop. The atmosphere's filter is fixed at the point's
+// height when it is first used (a fixed point, as `deckwake wake` samples).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/airwake/airwake_model.h"
+#include "engine/turbulence/spectral_filter.h"
+
+namespace deckwake::airwake {
+
+class FilterTurbulence {
+ public:
+  struct Options {
+    double time_step_s = 0.05;
+    std::uint64_t seed = 1, trial_id = 0;
+    int point_count = 1;
+    bool identical_phases = false;  ///< every point draws from the same processes
+  };
+
+  /// @throws InputError naming the configuration if one that answers `state` has no fitted filters.
+  FilterTurbulence(const AirwakeModel& model, const WakeState& state, const Options& options);
+
+  /// The fluctuation [m/s, S axes] at each point for the current step, then advances every process.
+  /// @throws InputError naming the node, component and configuration when a point's cell holds a node
+  ///   whose fit failed (its filter is not trusted) and that node has weight.
+  void Step(const WakeState& state, std::span<const Vec3d> p_S, std::span<const PointStencil> stencils,
+            const ship::ShipPose& pose, std::span<Vec3d> out);
+
+  std::size_t active_process_count() const { return processes_.size(); }
+
+ private:
+  struct Process {
+    turbulence::DiscreteFilter filter;
+    double state[turbulence::kMaxFilterOrder] = {};
+    double variance = 0;  ///< C P C^T
+    std::uint32_t slot = 0;
+    double output = 0;    ///< this step's value
+  };
+  // The process of `key` for a point slot, activated (stationary start) if it is not yet.
+  template <typename MakeFilter>
+  Process& Use(int point_slot, std::uint32_t key, const MakeFilter& make_filter);
+
+  const AirwakeModel& model_;
+  Options options_;
+  std::vector<std::uint32_t> config_offset_;  // first process key of each configuration (x 2 for mirrors)
+  std::uint32_t wake_keys_ = 0;               // keys below this are wake processes; then 5 atmosphere keys
+  std::vector<int> index_;                    // (point slot x key) -> process, -1 if not yet active
+  std::vector<Process> processes_;
+  std::uint32_t step_ = 0;
+};
+
+}  // namespace deckwake::airwake
