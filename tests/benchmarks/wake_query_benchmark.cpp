@@ -7,6 +7,7 @@
 
 #include "engine/airwake/airwake_model.h"
 #include "engine/airwake/database_io.h"
+#include "engine/airwake/filter_turbulence.h"
 #include "engine/core/units.h"
 #include "engine/turbulence/sum_of_cosines.h"
 #include "engine/turbulence/zone_psd_table.h"
@@ -142,6 +143,41 @@ void BM_RealTimeWakeStepSevenPoints(benchmark::State& state) {
   SetPointSampleCounter(state);
 }
 BENCHMARK(BM_RealTimeWakeStepSevenPoints)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// The spectral-filter method (seed 001) on the shipped database fitted by `deckwake db fit`: the mean at
+// seven points and the filter turbulence (every process the points use, stepped). A filter record has a
+// continuous spectrum, exact in distribution at any analysis resolution; the cosine sum reaches that
+// only as its term count grows (docs/turbulence_synthesis.md: 620 terms for 0.05 Hz up to 4 Hz), so
+// compare this with BM_FullWakeStepSevenPoints at the term count your resolution needs.
+const std::string kFitted = std::string(DECKWAKE_SOURCE_DIR) + "/build/la_fayette_fitted";
+
+void BM_FilterWakeStepSevenPoints(benchmark::State& state) {
+  if (!std::filesystem::exists(kFitted + "/ship.json")) {
+    state.SkipWithError(("no fitted database: run `deckwake db fit studies/ships/la_fayette_synthetic --dof 28.5 --out " + kFitted +
+                         "` first (about 2.5 min on 2 cores)").c_str());
+    return;
+  }
+  static const airwake::ShipDatabase db = airwake::LoadShipDatabase(kFitted);
+  const airwake::AirwakeModel model(db);
+  const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m);
+  const airwake::WakeState wake = model.Resolve({units::KnotsToMps(50), units::DegToRad(10), 0}, pose);
+  airwake::FilterTurbulence turbulence(model, wake, {0.01, 1, 0, 7, false});
+  std::array<airwake::PointStencil, 7> stencils;
+  std::array<Vec3d, 7> out;
+  int step = 0;
+  for (auto _ : state) {
+    const auto points = Points(step++);
+    for (int p = 0; p < 7; ++p) {
+      stencils[p] = model.Stencil(points[p]);
+      benchmark::DoNotOptimize(model.Mean(wake, points[p], stencils[p], pose));
+    }
+    turbulence.Step(wake, points, stencils, pose, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  SetPointSampleCounter(state);
+  state.counters["processes"] = static_cast<double>(turbulence.active_process_count());
+}
+BENCHMARK(BM_FilterWakeStepSevenPoints)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
