@@ -67,7 +67,10 @@ FilterTable LoadFilterTable(const std::string& path, const GridMapping& map, con
     throw InputError(root.FieldWhere("group_tolerance_db"), FormatNumber(t.group_tolerance_db), "must be a finite number >= 0");
   const nlohmann::json& filters = root.Array("filters");
   if (filters.empty()) throw InputError(root.FieldWhere("filters"), "[]", "needs at least one filter");
-  for (std::size_t i = 0; i < filters.size(); ++i) t.filters.push_back(LoadFilter(root.Element("filters", i)));
+  for (std::size_t i = 0; i < filters.size(); ++i) {
+    t.filters.push_back(LoadFilter(root.Element("filters", i)));
+    t.variance.push_back(turbulence::StationaryVariance(t.filters.back()));
+  }
 
   const std::size_t n = db.grid.node_count();
   t.node.assign(n * 3, NodeFilter{});

@@ -71,84 +71,125 @@ FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t k
   return processes_[static_cast<std::size_t>(index)];
 }
 
+int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose,
+                                   int point_slot, int i, bool activate, Term (&terms)[kMaxTerms]) {
+  const ShipDatabase& db = model_.database();
+  const double speed = state.relative.speed_mps;
+  int count = 0;
+  // Terms of the same process merge (nodes sharing a filter); variance-only terms merge by key too.
+  std::uint32_t keys[kMaxTerms];
+  auto add = [&](std::uint32_t key, int process, double weight, double variance) {
+    for (int t = 0; t < count; ++t)
+      if (keys[t] == key) {
+        terms[t].weight += weight;
+        return;
+      }
+    DECKWAKE_DEMAND(count < kMaxTerms);
+    keys[count] = key;
+    terms[count++] = {process, weight, variance};
+  };
+  double ship_share_total = 0;
+  for (int k = 0; k < state.answer.count; ++k) {
+    const ConfigurationWeight& cw = state.answer.weights[k];
+    const int m = cw.mirrored ? 1 : 0;
+    const double share = stencil.ship_share[m];
+    ship_share_total += cw.weight * share;
+    if (share == 0.0 || speed <= 0.0) continue;
+    const Configuration& config = db.configurations[cw.configuration];
+    const FilterTable& table = *config.filters;
+    const double v_c = units::KnotsToMps(config.wind_kt);
+    const CellWeights& cell = stencil.cell[m];
+    for (int n = 0; n < 8; ++n) {
+      if (cell.weight[n] == 0.0) continue;
+      const NodeFilter& nf = table.At(cell.node[n], i);
+      if (!nf.passed)
+        throw InputError(table.path + ": node " + DescribeNode(db.grid, db.data_axes, cell.node[n]) + " component " + kComponentNames[i] +
+                             " (S axes)",
+                         nf.failure, "its fit failed, so its filter is not used; refit the database or use --turbulence cosines");
+      const std::uint32_t key = config_offset_[cw.configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
+      const double weight = cw.weight * share * cell.weight[n] * nf.gain * nf.gain;
+      // Strouhal similarity: time compressed by V / V_c, output scaled by sqrt(V V_c): variance x V^2.
+      if (!activate) {
+        add(key, -1, weight, speed * speed * table.variance[nf.filter]);
+        continue;
+      }
+      const Process& p = Use(point_slot, key, [&] {
+        return turbulence::Discretise(table.filters[nf.filter], options_.time_step_s, speed / v_c, std::sqrt(speed * v_c));
+      });
+      add(key, static_cast<int>(&p - processes_.data()), weight, p.variance);
+    }
+  }
+  // The atmosphere's share (outside the grid, in the transition, or where the rules give the ship less).
+  const double atmosphere_share = 1.0 - ship_share_total;
+  if (std::abs(atmosphere_share) > 1e-12) {
+    const AtmosphereSpectrum atm = model_.AtmosphereAt(state, pose.HeightAboveSea(p_S));
+    // Forms: 0 u-longitudinal, 1 u-transverse, 2 v-longitudinal, 3 v-transverse, 4 w-transverse.
+    auto form = [&](std::uint32_t f, int vk_component, double split) {
+      if (split == 0.0) return;
+      const bool transverse = vk_component > 0;
+      const double sigma = atm.row.intensity[vk_component] * atm.u_mean_mps;
+      const double t = turbulence::VonKarmanTimeScale(transverse, atm.row.length_m[vk_component], atm.convection_mps);
+      const std::uint32_t key = wake_keys_ + f;
+      if (!activate) {
+        static const double unit_variance[2] = {turbulence::StationaryVariance(turbulence::VonKarmanFilter(false)),
+                                                turbulence::StationaryVariance(turbulence::VonKarmanFilter(true))};
+        add(key, -1, atmosphere_share * split, sigma * sigma * unit_variance[transverse ? 1 : 0]);
+        return;
+      }
+      auto make = [&] {
+        return turbulence::Discretise(turbulence::VonKarmanFilter(transverse), options_.time_step_s, 1.0 / t, sigma * std::sqrt(t));
+      };
+      Process& p = Use(point_slot, key, make);
+      if (p.time_scale_s == 0) {
+        p.sigma_mps = sigma, p.time_scale_s = t;
+      } else if (std::abs(sigma / p.sigma_mps - 1.0) > kAtmosphereRetune || std::abs(t / p.time_scale_s - 1.0) > kAtmosphereRetune) {
+        // Retune for the new height, keeping the state stationary (its covariance is P_1 / T).
+        const double rescale = std::sqrt(p.time_scale_s / t);
+        p.filter = make();
+        p.variance = ProcessVariance(p.filter);
+        p.output = 0;
+        for (int j = 0; j < p.filter.order; ++j) {
+          p.state[j] *= rescale;
+          p.output += p.filter.C[j] * p.state[j];
+        }
+        p.sigma_mps = sigma, p.time_scale_s = t;
+      }
+      add(key, static_cast<int>(&p - processes_.data()), atmosphere_share * split, p.variance);
+    };
+    const double c2 = atm.cos_beta * atm.cos_beta, s2 = atm.sin_beta * atm.sin_beta;
+    if (i == 0) form(0, 0, c2), form(1, 1, s2);
+    if (i == 1) form(2, 0, s2), form(3, 1, c2);
+    if (i == 2) form(4, 2, 1.0);
+  }
+  return count;
+}
+
+Vec3d FilterTurbulence::TargetVariance(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil,
+                                       const ship::ShipPose& pose) {
+  Vec3d out;
+  Term terms[kMaxTerms];
+  for (int i = 0; i < 3; ++i) {
+    const int count = GatherTerms(state, p_S, stencil, pose, 0, i, false, terms);  // activates nothing
+    double target = 0;
+    for (int t = 0; t < count; ++t) target += terms[t].weight * terms[t].variance;
+    out[i] = std::max(target, 0.0);
+  }
+  return out;
+}
+
 void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, std::span<const PointStencil> stencils,
                             const ship::ShipPose& pose, std::span<Vec3d> out) {
   DECKWAKE_DEMAND(p_S.size() == static_cast<std::size_t>(options_.point_count) && stencils.size() == p_S.size() && out.size() == p_S.size());
-  const ShipDatabase& db = model_.database();
-  const double speed = state.relative.speed_mps;
-  // Per point and component: the weighted processes of this step (at most 8 nodes x the answering
-  // configurations, plus 2 atmosphere forms).
-  constexpr int kMaxTerms = 8 * DomainAnswer::kMaxWeights + 2;
-  struct Term {
-    int process;
-    double weight;
-  };
+  Term terms[kMaxTerms];
   for (std::size_t q = 0; q < p_S.size(); ++q) {
     const int point_slot = options_.identical_phases ? 0 : static_cast<int>(q);
-    const PointStencil& stencil = stencils[q];
     for (int i = 0; i < 3; ++i) {
-      Term terms[kMaxTerms];
-      int count = 0;
-      auto add = [&](int process, double weight) {
-        for (int t = 0; t < count; ++t)
-          if (terms[t].process == process) {
-            terms[t].weight += weight;
-            return;
-          }
-        DECKWAKE_DEMAND(count < kMaxTerms);
-        terms[count++] = {process, weight};
-      };
-      double ship_share_total = 0;
-      for (int k = 0; k < state.answer.count; ++k) {
-        const ConfigurationWeight& cw = state.answer.weights[k];
-        const int m = cw.mirrored ? 1 : 0;
-        const double share = stencil.ship_share[m];
-        ship_share_total += cw.weight * share;
-        if (share == 0.0 || speed <= 0.0) continue;
-        const Configuration& config = db.configurations[cw.configuration];
-        const FilterTable& table = *config.filters;
-        const double v_c = units::KnotsToMps(config.wind_kt);
-        const CellWeights& cell = stencil.cell[m];
-        for (int n = 0; n < 8; ++n) {
-          if (cell.weight[n] == 0.0) continue;
-          const NodeFilter& nf = table.At(cell.node[n], i);
-          if (!nf.passed)
-            throw InputError(table.path + ": node " + DescribeNode(db.grid, db.data_axes, cell.node[n]) + " component " + kComponentNames[i] +
-                                 " (S axes)",
-                             nf.failure, "its fit failed, so its filter is not used; refit the database or use --turbulence cosines");
-          const std::uint32_t key = config_offset_[cw.configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
-          const Process& p = Use(point_slot, key, [&] {
-            // Strouhal similarity: time compressed by V / V_c, output scaled by sqrt(V V_c).
-            return turbulence::Discretise(table.filters[nf.filter], options_.time_step_s, speed / v_c, std::sqrt(speed * v_c));
-          });
-          add(static_cast<int>(&p - processes_.data()), cw.weight * share * cell.weight[n] * nf.gain * nf.gain);
-        }
-      }
-      // The atmosphere's share (outside the grid, in the transition, or where the rules give the ship less).
-      const double atmosphere_share = 1.0 - ship_share_total;
-      if (std::abs(atmosphere_share) > 1e-12) {
-        const AtmosphereSpectrum atm = model_.AtmosphereAt(state, pose.HeightAboveSea(p_S[q]));
-        // Forms: 0 u-longitudinal, 1 u-transverse, 2 v-longitudinal, 3 v-transverse, 4 w-transverse.
-        auto form = [&](std::uint32_t f, int vk_component, double split) {
-          if (split == 0.0) return;
-          const bool transverse = vk_component > 0;
-          const Process& p = Use(point_slot, wake_keys_ + f, [&] {
-            const double sigma = atm.row.intensity[vk_component] * atm.u_mean_mps;
-            const double t = turbulence::VonKarmanTimeScale(transverse, atm.row.length_m[vk_component], atm.convection_mps);
-            return turbulence::Discretise(turbulence::VonKarmanFilter(transverse), options_.time_step_s, 1.0 / t, sigma * std::sqrt(t));
-          });
-          add(static_cast<int>(&p - processes_.data()), atmosphere_share * split);
-        };
-        const double c2 = atm.cos_beta * atm.cos_beta, s2 = atm.sin_beta * atm.sin_beta;
-        if (i == 0) form(0, 0, c2), form(1, 1, s2);
-        if (i == 1) form(2, 0, s2), form(3, 1, c2);
-        if (i == 2) form(4, 2, 1.0);
-      }
+      const int count = GatherTerms(state, p_S[q], stencils[q], pose, point_slot, i, true, terms);
       // Independent processes add in power; negative weights are dropped and the rest rescaled to the
       // target variance (see the header).
       double target = 0, positive = 0;
       for (int t = 0; t < count; ++t) {
-        const double v = terms[t].weight * processes_[static_cast<std::size_t>(terms[t].process)].variance;
+        const double v = terms[t].weight * terms[t].variance;
         target += v;
         if (terms[t].weight > 0) positive += v;
       }

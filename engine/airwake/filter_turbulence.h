@@ -24,8 +24,14 @@
 // point has its own.
 //
 // Both methods reproduce the same target PSD inside the tables' band; outside it the filters continue the
-// fitted model where the tables (and so the cosines) stop. The atmosphere's filter is fixed at the point's
-// height when it is first used (a fixed point, as `deckwake wake` samples).
+// fitted model where the tables (and so the cosines) stop.
+//
+// A moving point: the atmosphere's sigma and L change with height. Its filter is discretised for the
+// point's height when first used and again whenever sigma or the time scale L / U has drifted by more
+// than kAtmosphereRetune (5 %) from the values it was discretised for; the state is rescaled by
+// sqrt(T_old / T_new), which keeps it stationary (the state covariance of the time-scaled filter is
+// P_1 / T), so the signal stays continuous. Discretising allocates: a step allocates only when a
+// process is first used or the atmosphere is retuned, not in steady flight.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -53,7 +59,13 @@ class FilterTurbulence {
   void Step(const WakeState& state, std::span<const Vec3d> p_S, std::span<const PointStencil> stencils,
             const ship::ShipPose& pose, std::span<Vec3d> out);
 
+  /// The target variance [(m/s)^2] of u, v, w at a point (sum of weight x process variance, as Step
+  /// combines them), without stepping or activating anything: for scaling convected turbulence.
+  Vec3d TargetVariance(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose);
+
   std::size_t active_process_count() const { return processes_.size(); }
+
+  static constexpr double kAtmosphereRetune = 0.05;
 
  private:
   struct Process {
@@ -62,7 +74,18 @@ class FilterTurbulence {
     double variance = 0;  ///< C P C^T
     std::uint32_t slot = 0;
     double output = 0;    ///< this step's value
+    double sigma_mps = 0, time_scale_s = 0;  ///< atmosphere processes: what the filter was discretised for
   };
+  // One weighted process (or, for TargetVariance, one weighted variance) of a point's component.
+  struct Term {
+    int process;      ///< -1 when only the variance is asked
+    double weight;
+    double variance;  ///< of the process [(m/s)^2]
+  };
+  static constexpr int kMaxTerms = 8 * DomainAnswer::kMaxWeights + 2;
+  // The terms of component i at a point; with `activate` the processes are activated (and retuned).
+  int GatherTerms(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose,
+                  int point_slot, int component, bool activate, Term (&terms)[kMaxTerms]);
   // The process of `key` for a point slot, activated (stationary start) if it is not yet.
   template <typename MakeFilter>
   Process& Use(int point_slot, std::uint32_t key, const MakeFilter& make_filter);

@@ -66,6 +66,7 @@ struct FilterTable {
   double degrees_of_freedom = 0;    ///< [-] of the PSD estimates the fits were judged against
   double group_tolerance_db = 0;    ///< [dB] rms shape difference within which nodes share a filter
   std::vector<turbulence::ContinuousFilter> filters;
+  std::vector<double> variance;     ///< [-] turbulence::StationaryVariance of each filter (u / V_c units)
   std::vector<NodeFilter> node;     ///< (node_count x 3), S components
 
   const NodeFilter& At(std::size_t s_node, int component) const { return node[s_node * 3 + static_cast<std::size_t>(component)]; }

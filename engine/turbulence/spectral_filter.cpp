@@ -40,6 +40,20 @@ Matrix SquareRoot(const Matrix& s) {
   return eig.eigenvectors() * root.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+// Stationary covariance: A P + P A^T + Q = 0, solved as (I kron A + A kron I) vec(P) = -vec(Q).
+Matrix StationaryCovariance(const Matrix& a, const Matrix& q) {
+  const int n = static_cast<int>(a.rows());
+  const Matrix identity = Matrix::Identity(n, n);
+  Matrix kron(n * n, n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      kron.block(i * n, j * n, n, n) = a(i, j) * identity + (i == j ? a : Matrix::Zero(n, n));
+  // vec is column-major: vec(A P) = (I kron A) vec(P), vec(P A^T) = (A kron I) vec(P).
+  const Eigen::VectorXd vec_q = Eigen::Map<const Eigen::VectorXd>(q.data(), n * n);
+  const Eigen::VectorXd vec_p = kron.fullPivLu().solve(-vec_q);
+  return Eigen::Map<const Matrix>(vec_p.data(), n, n);
+}
+
 }  // namespace
 
 double ContinuousFilter::Psd(double f_hz) const {
@@ -52,6 +66,15 @@ double ContinuousFilter::Psd(double f_hz) const {
   std::complex<double> h = 0;
   for (int i = 0; i < n; ++i) h += C[i] * x(i);
   return std::norm(h);
+}
+
+double StationaryVariance(const ContinuousFilter& filter) {
+  const int n = filter.order;
+  DECKWAKE_DEMAND(n >= 1 && n <= kMaxFilterOrder);
+  Eigen::VectorXd b(n), c(n);
+  for (int i = 0; i < n; ++i) b(i) = filter.B[i], c(i) = filter.C[i];
+  const Matrix p = StationaryCovariance(ToMatrix(filter.A, n), kWhiteNoiseDensity * b * b.transpose());
+  return c.dot(p * c);
 }
 
 DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, double time_scale, double output_scale) {
@@ -78,17 +101,7 @@ DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, do
   const Matrix e = m.exp();
   const Matrix phi = e.bottomRightCorner(n, n).transpose();
   const Matrix qd = phi * e.topRightCorner(n, n);
-  // Stationary covariance: A P + P A^T + Q = 0, solved as (I kron A + A kron I) vec(P) = -vec(Q).
-  const Matrix identity = Matrix::Identity(n, n);
-  Matrix kron(n * n, n * n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      kron.block(i * n, j * n, n, n) = a(i, j) * identity + (i == j ? a : Matrix::Zero(n, n));
-  // vec is column-major: vec(A P) = (I kron A) vec(P), vec(P A^T) = (A kron I) vec(P).
-  Eigen::VectorXd vec_q = Eigen::Map<const Eigen::VectorXd>(q.data(), n * n);
-  const Eigen::VectorXd vec_p = kron.fullPivLu().solve(-vec_q);
-  const Matrix p = Eigen::Map<const Matrix>(vec_p.data(), n, n);
-
+  const Matrix p = StationaryCovariance(a, q);
   DiscreteFilter d;
   d.order = n;
   FromMatrix(phi, d.Phi);

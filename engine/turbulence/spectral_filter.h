@@ -49,6 +49,10 @@ struct DiscreteFilter {
   std::array<double, kMaxFilterOrder> C{};                              ///< output row, output scale included
 };
 
+/// Variance C P C^T of the filter's stationary output (the integral of its one-sided PSD), with P the
+/// solution of A P + P A^T + B B^T / 2 = 0. @pre A stable.
+double StationaryVariance(const ContinuousFilter& filter);
+
 /// Exact discretisation for step `time_step_s`, time compression `time_scale` (kappa) and output
 /// factor `output_scale`. @throws std::invalid_argument for a non-positive step or scale, or an
 /// unstable A (an eigenvalue with real part >= 0), which fits/ never produces.

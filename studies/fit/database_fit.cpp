@@ -112,6 +112,7 @@ std::vector<airwake::FittedConfiguration> FitDatabase(const airwake::ShipDatabas
           representative.push_back(shape);
           filter_component.push_back(f.passed ? i : -1);  // a failed node's filter is its own
           fc.table.filters.push_back(fits::RealiseRationalFilter(f.shape, f.parameters));
+          fc.table.variance.push_back(turbulence::StationaryVariance(fc.table.filters.back()));
         }
         nf.filter = static_cast<std::uint32_t>(group);
         nf.gain = std::sqrt(shape.variance / representative[group].variance);

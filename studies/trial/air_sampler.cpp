@@ -24,6 +24,19 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     o.min_frequency_hz = std::min(1.0 / spec.duration_s, 0.1 * o.max_frequency_hz);
     // Convected: one set of three channels for the most upstream point, delayed to the others.
     convected_ = spec.phase == TurbulencePhase::kConvected && point_count_ > 1;
+    if (convected_) {
+      // Up to 40 s of history: 40 m between points at 1 m/s relative airspeed.
+      const std::size_t steps = static_cast<std::size_t>(spec.duration_s / spec.time_step_s) + 2;
+      history_.emplace(3, std::min<std::size_t>(steps, static_cast<std::size_t>(40.0 / spec.time_step_s) + 2), spec.time_step_s);
+    }
+    if (spec.turbulence_method == turbulence::TurbulenceMethod::kFilters) {
+      // Identical phases: every point draws on the same processes; convected: one point's processes.
+      filters_.emplace(wake, s0,
+                       airwake::FilterTurbulence::Options{spec.time_step_s, spec.seed, spec.trial_id, convected_ ? 1 : point_count_,
+                                                          spec.phase == TurbulencePhase::kIdentical});
+      turbulence_.resize(3);
+      return;
+    }
     std::vector<std::uint32_t> slots;
     for (int p = 0; p < (convected_ ? 1 : point_count_); ++p)
       for (std::uint32_t c = 0; c < 3; ++c)
@@ -31,11 +44,6 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     synth_.emplace(o, spec.seed, spec.trial_id, slots);
     psd_.resize(o.term_count);
     turbulence_.resize(slots.size());
-    if (convected_) {
-      // Up to 40 s of history: 40 m between points at 1 m/s relative airspeed.
-      const std::size_t steps = static_cast<std::size_t>(spec.duration_s / spec.time_step_s) + 2;
-      history_.emplace(3, std::min<std::size_t>(steps, static_cast<std::size_t>(40.0 / spec.time_step_s) + 2), spec.time_step_s);
-    }
   }
 }
 
@@ -76,6 +84,14 @@ AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, co
 }
 
 void AirSampler::AddTurbulence(SampledMean& m) {
+  if (filters_) {
+    std::array<Vec3d, kElementPointCount> fluctuation_S;
+    const auto n = static_cast<std::size_t>(point_count_);
+    filters_->Step(m.state, std::span<const Vec3d>(m.p_S.data(), n), std::span<const airwake::PointStencil>(m.stencil.data(), n), m.pose,
+                   std::span<Vec3d>(fluctuation_S.data(), n));
+    for (int p = 0; p < point_count_; ++p) m.air_W[p] += m.pose.R_WS * fluctuation_S[p];
+    return;
+  }
   for (int p = 0; p < point_count_; ++p)
     for (int c = 0; c < 3; ++c) {
       wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(p * 3 + c).frequency_hz, psd_);
@@ -97,15 +113,26 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     if (s[p] < s[upstream]) upstream = p;
   }
   double variance[kElementPointCount][3];
-  for (int p = 0; p < point_count_; ++p)
-    for (int c = 0; c < 3; ++c) {
-      wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(c).frequency_hz, psd_);
-      double v = 0;
-      for (std::size_t k = 0; k < psd_.size(); ++k) v += psd_[k] * synth_->layout(c).bandwidth_hz[k];
-      variance[p][c] = v;
-      if (p == upstream) synth_->SetPsd(c, psd_);
+  if (filters_) {
+    // The upstream point's filter turbulence, delayed to the others and scaled by target variances.
+    for (int p = 0; p < point_count_; ++p) {
+      const Vec3d v = filters_->TargetVariance(m.state, m.p_S[p], m.stencil[p], m.pose);
+      for (int c = 0; c < 3; ++c) variance[p][c] = v[c];
     }
-  synth_->Step(turbulence_);
+    Vec3d upstream_S[1];
+    filters_->Step(m.state, {&m.p_S[upstream], 1}, {&m.stencil[upstream], 1}, m.pose, upstream_S);
+    for (int c = 0; c < 3; ++c) turbulence_[c] = upstream_S[0][c];
+  } else {
+    for (int p = 0; p < point_count_; ++p)
+      for (int c = 0; c < 3; ++c) {
+        wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(c).frequency_hz, psd_);
+        double v = 0;
+        for (std::size_t k = 0; k < psd_.size(); ++k) v += psd_[k] * synth_->layout(c).bandwidth_hz[k];
+        variance[p][c] = v;
+        if (p == upstream) synth_->SetPsd(c, psd_);
+      }
+    synth_->Step(turbulence_);
+  }
   history_->Push(turbulence_.data());
   for (int p = 0; p < point_count_; ++p) {
     const double delay_s = (s[p] - s[upstream]) / speed;

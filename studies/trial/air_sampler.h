@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/airwake/airwake_model.h"
+#include "engine/airwake/filter_turbulence.h"
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/element_points.h"
 #include "engine/rotorcraft/rotorcraft_model.h"
@@ -63,7 +64,8 @@ class AirSampler {
   void AddTurbulence(SampledMean& m);
   // Convected: the air flows past the helicopter at the hub's mean relative velocity; a point's eddies
   // are the most upstream point's, one convection time (along-flow distance / speed) later, scaled to
-  // the point's own turbulence level (the square root of its PSD integral over the terms).
+  // the point's own turbulence level (the square root of its PSD integral over the terms; with filters,
+  // of its target variance).
   void AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotation<double>& R_WB, SampledMean& m);
   // The element air velocities, and the five rotor-disk points turned into the inflow perturbation.
   rotorcraft::AirAtElements<double> Assemble(const std::array<Vec3d, rotorcraft::kElementPointCount>& air_W,
@@ -75,6 +77,7 @@ class AirSampler {
   airwake::WindCondition condition_;
   int point_count_ = 1;
   std::optional<turbulence::CosineSynthesizer> synth_;
+  std::optional<airwake::FilterTurbulence> filters_;  ///< turbulence.method "filters" instead of synth_
   bool convected_ = false;
   std::optional<turbulence::DelayLine> history_;
   std::vector<double> psd_, turbulence_;

@@ -134,7 +134,8 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
   s.coupling = ParseCoupling(o.FieldWhere("coupling"), o.String("coupling"));
   if (o.Has("turbulence")) {
     const io::JsonObject t = o.Object("turbulence");
-    t.RejectUnknownKeys({"enabled", "phase", "terms"});
+    t.RejectUnknownKeys({"enabled", "method", "phase", "terms"});
+    if (t.Has("method")) s.turbulence_method = static_cast<turbulence::TurbulenceMethod>(t.Choice("method", {"cosines", "filters"}));
     s.turbulence = t.BoolOr("enabled", true);
     constexpr TurbulencePhase kPhases[] = {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected};
     if (t.Has("phase")) s.phase = kPhases[t.Choice("phase", {"identical", "independent", "convected"})];

@@ -2,6 +2,12 @@
 
 #include "engine/airwake/database_io.h"
 
+#include <cmath>
+#include <vector>
+
+#include "fits/psd_model.h"
+#include "fits/spectral_filter_realization.h"
+
 namespace deckwake::testing {
 
 Vec3d TestMeanRatio(int c, const Vec3d& p) {
@@ -68,6 +74,46 @@ airwake::ShipDatabase MakeTestDatabase() {
 std::string WriteTestDatabase(const std::string& directory) {
   airwake::WriteShipDatabase(MakeTestDatabase(), directory);
   return directory;
+}
+
+namespace {
+const fits::PsdModelShape kShape{fits::PsdFamily::kRational, 3, false};
+const std::vector<double> kPeak{std::log(0.03), std::log(0.5), std::log(0.3), std::log(0.2), std::log(2.5), 0.0};
+}  // namespace
+
+double FilteredTestLevel(int configuration, int component, const Vec3d& p_S) {
+  return (1.0 + 0.3 * configuration) * (1.0 + 0.2 * component) * (1.0 + 0.02 * p_S.z) * (1.0 - 0.02 * p_S.x);
+}
+
+airwake::ShipDatabase LoadFilteredTestDatabase(const std::string& directory) {
+  using namespace airwake;
+  ShipDatabase db = MakeTestDatabase();
+  for (std::size_t c = 0; c < db.configurations.size(); ++c) {
+    PsdTable& t = db.configurations[c].psd;
+    t.frequency_hz.clear();
+    for (int k = 1; k < 64; ++k) t.frequency_hz.push_back(k / 16.0);
+    t.density.assign(db.grid.node_count() * 3 * 63, 0.0);
+    for (std::size_t n = 0; n < db.grid.node_count(); ++n)
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 63; ++k)
+          t.density[(n * 3 + i) * 63 + k] = FilteredTestLevel(static_cast<int>(c), i, db.grid.NodePosition(n)) * fits::Psd(kShape, kPeak, t.frequency_hz[k]);
+  }
+  WriteShipDatabase(db, directory);
+  ShipDatabase loaded = LoadShipDatabase(directory);
+  for (std::size_t c = 0; c < loaded.configurations.size(); ++c) {
+    FilterTable table;
+    table.path = "in-memory fits";
+    for (int i = 0; i < 3; ++i) {
+      table.filters.push_back(fits::RealiseRationalFilter(kShape, kPeak));
+      table.variance.push_back(turbulence::StationaryVariance(table.filters.back()));
+    }
+    table.node.resize(loaded.grid.node_count() * 3);
+    for (std::size_t n = 0; n < loaded.grid.node_count(); ++n)
+      for (int i = 0; i < 3; ++i)
+        table.node[n * 3 + i] = {static_cast<std::uint32_t>(i), std::sqrt(FilteredTestLevel(static_cast<int>(c), i, loaded.grid.NodePosition(n))), true, ""};
+    loaded.configurations[c].filters = std::move(table);
+  }
+  return loaded;
 }
 
 }  // namespace deckwake::testing

@@ -23,4 +23,13 @@ airwake::ShipDatabase MakeTestDatabase();
 /// Writes MakeTestDatabase() to `directory` (which must not exist or be empty); returns it.
 std::string WriteTestDatabase(const std::string& directory);
 
+/// The test database with PSD tables that are exactly the spectra of known spectral filters (an order-3
+/// rational model with a shedding peak at 0.5 Hz, times FilteredTestLevel per configuration, component
+/// and node; 63 frequencies k / 16 Hz), written to `directory`, loaded, and given those filters as its
+/// fits (one per component per configuration, node gains sqrt(level)): the blending of filters can be
+/// checked against the target PSD without any fitting.
+airwake::ShipDatabase LoadFilteredTestDatabase(const std::string& directory);
+/// Level of the filtered test database's PSD: (1 + 0.3 c)(1 + 0.2 i)(1 + 0.02 z)(1 - 0.02 x).
+double FilteredTestLevel(int configuration, int component, const Vec3d& p_S);
+
 }  // namespace deckwake::testing

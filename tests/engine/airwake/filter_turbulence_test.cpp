@@ -1,9 +1,9 @@
 // Filter turbulence at a point between nodes reproduces the target PSD (Welch), including at beta 20
 // deg where extrapolation gives one configuration a negative weight.
 //
-// The database: the test database's layout with PSD tables that are exactly the spectra of known
-// filters (an order-3 shedding peak at 0.5 Hz times a level per configuration, node and component),
-// and those filters attached as its fits, so the check isolates the blending rule from the fitting.
+// The database (tests/support/test_database.h, LoadFilteredTestDatabase): the test database's layout
+// with PSD tables that are exactly the spectra of known filters, and those filters attached as its
+// fits, so the check isolates the blending rule from the fitting.
 // Every configuration has the same shape at a node, so the negative-weight rule (drop and rescale to
 // the target variance) is exact here; with differing shapes it keeps the variance, not the shape.
 //
@@ -29,45 +29,9 @@
 namespace deckwake::airwake {
 namespace {
 
-const fits::PsdModelShape kShape{fits::PsdFamily::kRational, 3, false};
-const std::vector<double> kPeak{std::log(0.03), std::log(0.5), std::log(0.3), std::log(0.2), std::log(2.5), 0.0};
-
-double Level(int configuration, int component, const Vec3d& p_S) {
-  return (1.0 + 0.3 * configuration) * (1.0 + 0.2 * component) * (1.0 + 0.02 * p_S.z) * (1.0 - 0.02 * p_S.x);
-}
-
-// The test database, PSD tables = Level x the peak's PSD at 63 frequencies, written and loaded, with
-// one filter per component per configuration and node gains sqrt(Level).
-ShipDatabase FilteredDatabase(const testing::TemporaryDirectory& dir) {
-  ShipDatabase db = testing::MakeTestDatabase();
-  for (std::size_t c = 0; c < db.configurations.size(); ++c) {
-    PsdTable& t = db.configurations[c].psd;
-    t.frequency_hz.clear();
-    for (int k = 1; k < 64; ++k) t.frequency_hz.push_back(k / 16.0);
-    t.density.assign(db.grid.node_count() * 3 * 63, 0.0);
-    for (std::size_t n = 0; n < db.grid.node_count(); ++n)
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 63; ++k)
-          t.density[(n * 3 + i) * 63 + k] = Level(static_cast<int>(c), i, db.grid.NodePosition(n)) * fits::Psd(kShape, kPeak, t.frequency_hz[k]);
-  }
-  WriteShipDatabase(db, dir.Sub("db"));
-  ShipDatabase loaded = LoadShipDatabase(dir.Sub("db"));
-  for (std::size_t c = 0; c < loaded.configurations.size(); ++c) {
-    FilterTable table;
-    table.path = "in-memory fits";
-    for (int i = 0; i < 3; ++i) table.filters.push_back(fits::RealiseRationalFilter(kShape, kPeak));
-    table.node.resize(loaded.grid.node_count() * 3);
-    for (std::size_t n = 0; n < loaded.grid.node_count(); ++n)
-      for (int i = 0; i < 3; ++i)
-        table.node[n * 3 + i] = {static_cast<std::uint32_t>(i), std::sqrt(Level(static_cast<int>(c), i, loaded.grid.NodePosition(n))), true, ""};
-    loaded.configurations[c].filters = std::move(table);
-  }
-  return loaded;
-}
-
 void ExpectRecordHasTargetPsd(double beta_deg) {
   testing::TemporaryDirectory dir;
-  const ShipDatabase db = FilteredDatabase(dir);
+  const ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
   const AirwakeModel model(db);
   const WindCondition condition{units::KnotsToMps(50), units::DegToRad(beta_deg), 0.0};
   const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0);
@@ -110,7 +74,7 @@ TEST(FilterTurbulence, RecordHasTheInterpolatedPsdBetweenNodes) { ExpectRecordHa
 TEST(FilterTurbulence, RecordHasTheTargetPsdWithANegativeWeightAtBeta20) {
   // At 20 deg the rules weight v50_b15 by 0.889 and v50_b0 by -0.222 (docs/ship_database_format.md sec. 7).
   testing::TemporaryDirectory dir;
-  const ShipDatabase db = FilteredDatabase(dir);
+  const ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
   const AirwakeModel model(db);
   const WakeState state = model.Resolve({units::KnotsToMps(50), units::DegToRad(20.0), 0.0},
                                         ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0));
@@ -122,7 +86,7 @@ TEST(FilterTurbulence, RecordHasTheTargetPsdWithANegativeWeightAtBeta20) {
 
 TEST(FilterTurbulence, RefusesADatabaseWithoutFitsAndAFailedNode) {
   testing::TemporaryDirectory dir;
-  ShipDatabase db = FilteredDatabase(dir);
+  ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
   const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0);
   const WindCondition head{units::KnotsToMps(50), 0.0, 0.0};
   {
@@ -151,7 +115,7 @@ TEST(FilterTurbulence, RefusesADatabaseWithoutFitsAndAFailedNode) {
 
 TEST(FilterTurbulence, IdenticalPhasesShareProcessesAndIndependentOnesDoNot) {
   testing::TemporaryDirectory dir;
-  const ShipDatabase db = FilteredDatabase(dir);
+  const ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
   const AirwakeModel model(db);
   const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0);
   const WakeState state = model.Resolve({units::KnotsToMps(50), 0.0, 0.0}, pose);
