@@ -232,6 +232,15 @@ TEST(DbFitCommand, WritesANewFittedDatabaseAndNeverTouchesItsInput) {
   EXPECT_EQ(ship["format_version"], 2);
   EXPECT_EQ(ship["configurations"][0]["fits_json"], "fits_v50_b0.json");
   EXPECT_EQ(RunDeckwake("db check " + dir.Sub("fitted")).exit_code, 0);
+  // `wake --turbulence filters` runs on the fitted database and is refused on the input, which has no fits.
+  const std::string query = " --wind-kt 50 --beta-deg 10 --at -9,1.5,-5 --duration 5 --turbulence filters --out ";
+  const auto filtered = RunDeckwake("wake " + dir.Sub("fitted") + query + dir.Sub("wake.csv"));
+  EXPECT_EQ(filtered.exit_code, 0) << filtered.output;
+  EXPECT_NE(filtered.output.find("spectral filters"), std::string::npos) << filtered.output;
+  const auto unfitted = RunDeckwake("wake " + db + query + dir.Sub("wake2.csv"));
+  EXPECT_EQ(unfitted.exit_code, 1) << unfitted.output;
+  EXPECT_NE(unfitted.output.find("db fit"), std::string::npos) << unfitted.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.Sub("wake2.csv")));
   // The same input gives the same bytes.
   ASSERT_EQ(RunDeckwake("db fit " + db + " --dof 28 --out " + dir.Sub("again")).exit_code, 0);
   for (const auto& e : std::filesystem::directory_iterator(dir.Sub("fitted")))

@@ -11,6 +11,7 @@
 #include "fits/band_rms.h"
 #include "fits/pilot_gain_synthesis.h"
 #include "tests/support/temporary_directory.h"
+#include "tests/support/test_database.h"
 
 namespace deckwake::trial {
 namespace {
@@ -121,6 +122,37 @@ TEST_F(FlightTrialTest, TurbulencePhaseOptionsGiveDistinctReproducibleTrials) {
   EXPECT_NE(end[0], end[1]);
   EXPECT_NE(end[0], end[2]);
   EXPECT_NE(end[1], end[2]);
+}
+
+TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryPhase) {
+  // The filtered test database (its fits are known filters): turbulence.method "filters".
+  testing::TemporaryDirectory dir;
+  const airwake::ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
+  const airwake::AirwakeModel wake(db);
+  TrialSpec s = Spec(Coupling::kMultiElement);
+  s.turbulence_method = turbulence::TurbulenceMethod::kFilters;
+  s.wind_kt = 40;
+  s.beta_deg = 10;
+  s.start_S_m = {-6, 0, -8};
+  Vec3d end[3];
+  int k = 0;
+  for (TurbulencePhase phase : {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected}) {
+    s.phase = phase;
+    const TrialResult a = RunTrial(s, wake, *aircraft_), b = RunTrial(s, wake, *aircraft_);
+    ASSERT_TRUE(a.trim.converged);
+    EXPECT_EQ(a.samples.back().p_S, b.samples.back().p_S);
+    end[k++] = a.samples.back().euler_rad;
+  }
+  EXPECT_NE(end[0], end[1]);
+  EXPECT_NE(end[0], end[2]);
+  EXPECT_NE(end[1], end[2]);
+  // The same trial with cosines differs (another synthesis of the same spectra).
+  s.turbulence_method = turbulence::TurbulenceMethod::kCosines;
+  EXPECT_NE(RunTrial(s, wake, *aircraft_).samples.back().euler_rad, end[2]);
+  // Filters on the shipped database, which has no fits: refused, naming a configuration.
+  s.turbulence_method = turbulence::TurbulenceMethod::kFilters;
+  const airwake::AirwakeModel unfitted(*db_);
+  EXPECT_THROW(RunTrial(s, unfitted, *aircraft_), InputError);
 }
 
 namespace {

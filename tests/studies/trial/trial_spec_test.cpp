@@ -61,6 +61,22 @@ TEST(TrialSpec, RejectsBadFiles) {
   }
 }
 
+TEST(TrialSpec, TurbulenceMethodIsCosinesUnlessFiltersAreAskedFor) {
+  testing::TemporaryDirectory dir;
+  const std::string base = R"({"format": "deckwake-trial", "ship_database": "db", "aircraft": "a.json", "wind_kt": 50,
+    "beta_deg": 15, "coupling": "mass-point", "start": {"position_S_m": [-20, 0, -10]}, "duration_s": 5, "time_step_s": 0.01,
+    "turbulence": {"phase": "convected"}})";
+  testing::WriteFile(dir.Sub("t.json"), base);
+  EXPECT_EQ(LoadTrialSpec(dir.Sub("t.json")).turbulence_method, turbulence::TurbulenceMethod::kCosines);
+  std::string filters = base;
+  filters.replace(filters.find("\"phase\""), 7, "\"method\": \"filters\", \"phase\"");
+  testing::WriteFile(dir.Sub("t.json"), filters);
+  const TrialSpec s = LoadTrialSpec(dir.Sub("t.json"));
+  EXPECT_EQ(s.turbulence_method, turbulence::TurbulenceMethod::kFilters);
+  EXPECT_EQ(s.phase, TurbulencePhase::kConvected);
+  ExpectRefused(dir, filters, "\"filters\"", "\"filter\"", "/turbulence/method");
+}
+
 // The shipped example flights (studies/flights/) load, and carry seed 000 sec. 4's set-up: the
 // descent at 10 kt and -1 deg from 23 m behind the stern and 11.9 m above the deck, in 50 kt at
 // 15 deg with the ship rolling 5 deg over 5 s; the hovers 4.5 m above the deck in 50 kt at 13 deg.
