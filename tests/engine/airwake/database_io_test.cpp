@@ -414,10 +414,18 @@ TEST_F(DatabaseIoTest, RejectsMissingRequiredField) {
 
 TEST_F(DatabaseIoTest, RejectsWrongFormatVersion) {
   EditJson([](nlohmann::ordered_json& j) {
-    ASSERT_EQ(j["format_version"], kDatabaseFormatVersion);
-    j["format_version"] = 2;
+    ASSERT_EQ(j["format_version"], kDatabaseFormatVersionWithoutFits);  // what WriteShipDatabase writes
+    j["format_version"] = 3;
   });
-  ExpectMentions(LoadError(), {File("ship.json"), "format_version", "'2'", "unsupported"});
+  ExpectMentions(LoadError(), {File("ship.json"), "format_version", "'3'", "unsupported"});
+}
+
+TEST_F(DatabaseIoTest, VersionOneRefusesFitsAndVersionTwoNamesAMissingFitsFile) {
+  // fits_json is a version-2 key: in a version-1 file it is an unknown key.
+  EditJson([](nlohmann::ordered_json& j) { j["configurations"][0]["fits_json"] = "fits.json"; });
+  ExpectMentions(LoadError(), {File("ship.json"), "fits_json"});
+  EditJson([](nlohmann::ordered_json& j) { j["format_version"] = 2; });
+  ExpectMentions(LoadError(), {"fits.json"});
 }
 
 TEST_F(DatabaseIoTest, RejectsWrongFormatName) {
