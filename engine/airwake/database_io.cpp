@@ -432,102 +432,143 @@ void WriteDatabaseFolder(const std::string& directory, WriteInto write_into) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::ordered_json ConfigurationJson(const Configuration& c) {
+  return {{"name", c.name}, {"wind_kt", c.wind_kt}, {"beta_deg", c.beta_deg}, {"phi_deg", c.phi_deg},
+          {"sideslip_reach_deg", c.sideslip_reach_deg}, {"mean_csv", c.mean_csv}, {"psd_csv", c.psd_csv}};
+}
+
+// ship.json of `db` as WriteShipDatabase writes it (format version 1, no fits).
+nlohmann::ordered_json ShipJson(const ShipDatabase& db) {
+  using ordered = nlohmann::ordered_json;
+  ordered j;
+  j["format"] = kDatabaseFormatName;
+  j["format_version"] = kDatabaseFormatVersionWithoutFits;
+  j["name"] = db.name;
+  j["description"] = db.description;
+  j["synthetic"] = db.synthetic;
+  for (const auto& [key, value] : kDatabaseUnits) j["units"][key] = value;
+  j["geometry"] = {{"length_m", db.geometry.length_m},         {"beam_m", db.geometry.beam_m},
+                   {"hangar_height_m", db.geometry.hangar_height_m}, {"hangar_width_m", db.geometry.hangar_width_m},
+                   {"deck_length_m", db.geometry.deck_length_m}, {"deck_height_m", db.geometry.deck_height_m},
+                   {"hangar_face_x_m", db.geometry.hangar_face_x_m}, {"reference_point", db.geometry.reference_point}};
+  const auto spec = db.data_axes.Spec();
+  const Vec3d o = db.data_axes.origin_S_m();
+  j["data_axes"] = {{"x", spec[0]}, {"y", spec[1]}, {"z", spec[2]}, {"origin_in_S_m", {o.x, o.y, o.z}}};
+  j["model_scale"] = db.model_scale;
+  j["frequency_scaling"] = db.frequency_scaling;
+  j["reference_height_m"] = db.reference_height_m;
+  const DataGridWalk walk = WalkInDataAxes(db);
+  j["grid"] = {{"x_m", walk.axes[0]}, {"y_m", walk.axes[1]}, {"z_m", walk.axes[2]}};
+  ordered faces;
+  for (int f = 0; f < 6; ++f) {
+    if (db.faces[f].held) faces[kFaceNames[f]] = "held";
+    else faces[kFaceNames[f]] = db.faces[f].transition_m;
+  }
+  j["faces"] = faces;
+  j["validity"] = {{"mirror_symmetric", db.validity.mirror_symmetric},
+                   {"max_interpolation_gap_deg", db.validity.max_interpolation_gap_deg},
+                   {"speed_similarity", db.validity.speed_similarity}};
+  j["boundary_layer_csv"] = "boundary_layer.csv";
+  ordered configs = ordered::array();
+  for (const Configuration& c : db.configurations) configs.push_back(ConfigurationJson(c));
+  j["configurations"] = configs;
+  return j;
+}
+
+std::string BoundaryLayerCsv(const ShipDatabase& db) {
+  std::string bl = "# Atmospheric boundary layer: h above the sea, f = U(h)/V_reference, turbulence intensities and integral scales\n"
+                   "h_m,f,Iu,Iv,Iw,Lu_m,Lv_m,Lw_m\n";
+  for (const BoundaryLayerRow& r : db.boundary_layer.rows()) {
+    AppendNumber(bl, "%.6g", r.height_m);
+    for (double v : {r.speed_ratio, r.intensity[0], r.intensity[1], r.intensity[2], r.length_m[0], r.length_m[1], r.length_m[2]}) {
+      bl += ',';
+      AppendNumber(bl, "%.6g", v);
+    }
+    bl += '\n';
+  }
+  return bl;
+}
+
+// Component order of the files: data axes; component i of the data is S component SAxisOf(i).
+std::string MeanTableCsv(const ShipDatabase& db, const Configuration& c) {
+  const DataGridWalk walk = WalkInDataAxes(db);
+  std::string mean = "x_m,y_m,z_m,Um,Vm,Wm\n";
+  mean.reserve(walk.s_node.size() * 48);
+  for (std::size_t s_node : walk.s_node) {
+    AppendCoordinates(mean, db, s_node);
+    const Vec3d& v = c.mean_ratio_S[s_node];
+    for (int i = 0; i < 3; ++i) {
+      mean += ',';
+      AppendNumber(mean, "%.5g", db.data_axes.SignOf(i) * v[db.data_axes.SAxisOf(i)]);
+    }
+    mean += '\n';
+  }
+  return mean;
+}
+
+std::string PsdTableCsv(const ShipDatabase& db, const Configuration& c) {
+  const DataGridWalk walk = WalkInDataAxes(db);
+  std::string psd = "x_m,y_m,z_m,f_hz,pu_per_hz,pv_per_hz,pw_per_hz\n";
+  const std::size_t nf = c.psd.frequency_count();
+  psd.reserve(walk.s_node.size() * nf * 56);
+  for (std::size_t s_node : walk.s_node) {
+    for (std::size_t k = 0; k < nf; ++k) {
+      AppendCoordinates(psd, db, s_node);
+      psd += ',';
+      AppendNumber(psd, "%.6g", c.psd.frequency_hz[k]);
+      for (int i = 0; i < 3; ++i) {
+        psd += ',';
+        AppendNumber(psd, "%.4e", c.psd.Row(s_node, db.data_axes.SAxisOf(i))[k]);
+      }
+      psd += '\n';
+    }
+  }
+  return psd;
+}
+
+void WriteConfigurationTables(const fs::path& staging, const ShipDatabase& db, const Configuration& c) {
+  fs::create_directories((staging / c.mean_csv).parent_path());
+  fs::create_directories((staging / c.psd_csv).parent_path());
+  WriteFile(staging / c.mean_csv, MeanTableCsv(db, c));
+  WriteFile(staging / c.psd_csv, PsdTableCsv(db, c));
+}
+
+}  // namespace
+
 void WriteShipDatabase(const ShipDatabase& db, const std::string& directory) {
   WriteDatabaseFolder(directory, [&](const fs::path& staging) {
-    using ordered = nlohmann::ordered_json;
-    ordered j;
-    j["format"] = kDatabaseFormatName;
-    j["format_version"] = kDatabaseFormatVersionWithoutFits;
-    j["name"] = db.name;
-    j["description"] = db.description;
-    j["synthetic"] = db.synthetic;
-    for (const auto& [key, value] : kDatabaseUnits) j["units"][key] = value;
-    j["geometry"] = {{"length_m", db.geometry.length_m},         {"beam_m", db.geometry.beam_m},
-                     {"hangar_height_m", db.geometry.hangar_height_m}, {"hangar_width_m", db.geometry.hangar_width_m},
-                     {"deck_length_m", db.geometry.deck_length_m}, {"deck_height_m", db.geometry.deck_height_m},
-                     {"hangar_face_x_m", db.geometry.hangar_face_x_m}, {"reference_point", db.geometry.reference_point}};
-    const auto spec = db.data_axes.Spec();
-    const Vec3d o = db.data_axes.origin_S_m();
-    j["data_axes"] = {{"x", spec[0]}, {"y", spec[1]}, {"z", spec[2]}, {"origin_in_S_m", {o.x, o.y, o.z}}};
-    j["model_scale"] = db.model_scale;
-    j["frequency_scaling"] = db.frequency_scaling;
-    j["reference_height_m"] = db.reference_height_m;
-    const DataGridWalk walk = WalkInDataAxes(db);
-    j["grid"] = {{"x_m", walk.axes[0]}, {"y_m", walk.axes[1]}, {"z_m", walk.axes[2]}};
-    ordered faces;
-    for (int f = 0; f < 6; ++f) {
-      if (db.faces[f].held) faces[kFaceNames[f]] = "held";
-      else faces[kFaceNames[f]] = db.faces[f].transition_m;
-    }
-    j["faces"] = faces;
-    j["validity"] = {{"mirror_symmetric", db.validity.mirror_symmetric},
-                     {"max_interpolation_gap_deg", db.validity.max_interpolation_gap_deg},
-                     {"speed_similarity", db.validity.speed_similarity}};
-    j["boundary_layer_csv"] = "boundary_layer.csv";
-    ordered configs = ordered::array();
-    for (const Configuration& c : db.configurations) {
-      configs.push_back({{"name", c.name}, {"wind_kt", c.wind_kt}, {"beta_deg", c.beta_deg}, {"phi_deg", c.phi_deg},
-                         {"sideslip_reach_deg", c.sideslip_reach_deg}, {"mean_csv", c.mean_csv}, {"psd_csv", c.psd_csv}});
-    }
-    j["configurations"] = configs;
-    WriteFile(staging / "ship.json", j.dump(2) + "\n");
-
-    std::string bl = "# Atmospheric boundary layer: h above the sea, f = U(h)/V_reference, turbulence intensities and integral scales\n"
-                     "h_m,f,Iu,Iv,Iw,Lu_m,Lv_m,Lw_m\n";
-    for (const BoundaryLayerRow& r : db.boundary_layer.rows()) {
-      AppendNumber(bl, "%.6g", r.height_m);
-      for (double v : {r.speed_ratio, r.intensity[0], r.intensity[1], r.intensity[2], r.length_m[0], r.length_m[1], r.length_m[2]}) {
-        bl += ',';
-        AppendNumber(bl, "%.6g", v);
-      }
-      bl += '\n';
-    }
-    WriteFile(staging / "boundary_layer.csv", bl);
-
-    // Component order of the files: data axes; component i of the data is S component SAxisOf(i).
-    for (const Configuration& c : db.configurations) {
-      std::string mean = "x_m,y_m,z_m,Um,Vm,Wm\n";
-      mean.reserve(walk.s_node.size() * 48);
-      for (std::size_t s_node : walk.s_node) {
-        AppendCoordinates(mean, db, s_node);
-        const Vec3d& v = c.mean_ratio_S[s_node];
-        for (int i = 0; i < 3; ++i) {
-          mean += ',';
-          AppendNumber(mean, "%.5g", db.data_axes.SignOf(i) * v[db.data_axes.SAxisOf(i)]);
-        }
-        mean += '\n';
-      }
-      WriteFile(staging / c.mean_csv, mean);
-
-      std::string psd = "x_m,y_m,z_m,f_hz,pu_per_hz,pv_per_hz,pw_per_hz\n";
-      const std::size_t nf = c.psd.frequency_count();
-      psd.reserve(walk.s_node.size() * nf * 56);
-      for (std::size_t s_node : walk.s_node) {
-        for (std::size_t k = 0; k < nf; ++k) {
-          AppendCoordinates(psd, db, s_node);
-          psd += ',';
-          AppendNumber(psd, "%.6g", c.psd.frequency_hz[k]);
-          for (int i = 0; i < 3; ++i) {
-            psd += ',';
-            AppendNumber(psd, "%.4e", c.psd.Row(s_node, db.data_axes.SAxisOf(i))[k]);
-          }
-          psd += '\n';
-        }
-      }
-      WriteFile(staging / c.psd_csv, psd);
-    }
+    WriteFile(staging / "ship.json", ShipJson(db).dump(2) + "\n");
+    WriteFile(staging / "boundary_layer.csv", BoundaryLayerCsv(db));
+    for (const Configuration& c : db.configurations) WriteConfigurationTables(staging, db, c);
   });
 }
 
 void WriteFittedDatabase(const ShipDatabase& db, const std::vector<FittedConfiguration>& fitted, const std::string& directory) {
-  DECKWAKE_DEMAND(fitted.size() == db.configurations.size());
-  const fs::path source(db.directory);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(io::ReadJsonFile((source / "ship.json").string()).dump());
-  // Every file ship.json names, copied as it is; a fits file name that one of them already uses gets a suffix.
-  std::vector<std::string> named{j["boundary_layer_csv"].get<std::string>()};
-  for (const auto& c : j["configurations"]) {
-    named.push_back(c["mean_csv"].get<std::string>());
-    named.push_back(c["psd_csv"].get<std::string>());
+  std::vector<std::optional<FittedConfiguration>> fits(fitted.begin(), fitted.end());
+  WriteDatabaseCopy(db, db.directory, db.configurations.size(), fits, directory);
+}
+
+void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std::size_t first_new_configuration,
+                       const std::vector<std::optional<FittedConfiguration>>& fits, const std::string& directory) {
+  DECKWAKE_DEMAND(fits.size() == db.configurations.size() && first_new_configuration <= db.configurations.size());
+  const fs::path source(copy_from);
+  nlohmann::ordered_json j;
+  // Every file the source's ship.json names, copied as it is.
+  std::vector<std::string> named;
+  if (!copy_from.empty()) {
+    j = nlohmann::ordered_json::parse(io::ReadJsonFile((source / "ship.json").string()).dump());
+    DECKWAKE_DEMAND(j["configurations"].size() == first_new_configuration);
+    named.push_back(j["boundary_layer_csv"].get<std::string>());
+    for (const auto& c : j["configurations"]) {
+      for (const char* key : {"mean_csv", "psd_csv", "fits_json"})
+        if (c.contains(key)) named.push_back(c[key].get<std::string>());
+    }
+  } else {
+    DECKWAKE_DEMAND(first_new_configuration == 0);
+    j = ShipJson(db);
+    j["configurations"] = nlohmann::ordered_json::array();
   }
   WriteDatabaseFolder(directory, [&](const fs::path& staging) {
     for (const std::string& file : named) {
@@ -538,16 +579,31 @@ void WriteFittedDatabase(const ShipDatabase& db, const std::vector<FittedConfigu
       fs::copy_file(source / file, to, ec);
       if (ec) throw InputError((source / file).string(), "", "could not be copied: " + ec.message());
     }
-    j["format_version"] = kDatabaseFormatVersion;
+    if (copy_from.empty()) WriteFile(staging / "boundary_layer.csv", BoundaryLayerCsv(db));
+    for (std::size_t c = first_new_configuration; c < db.configurations.size(); ++c) {
+      const Configuration& config = db.configurations[c];
+      for (const std::string& file : {config.mean_csv, config.psd_csv})
+        if (std::find(named.begin(), named.end(), file) != named.end())
+          throw InputError(directory, file, "is already a file of the database; choose another configuration name");
+      WriteConfigurationTables(staging, db, config);
+      named.push_back(config.mean_csv);
+      named.push_back(config.psd_csv);
+      j["configurations"].push_back(ConfigurationJson(config));
+    }
+    bool with_fits = false;
+    for (const auto& c : j["configurations"]) with_fits = with_fits || c.contains("fits_json");
     for (std::size_t c = 0; c < db.configurations.size(); ++c) {
+      if (!fits[c]) continue;
+      // A fits file name that another file already uses gets a prefix.
       std::string name = "fits_" + db.configurations[c].name + ".json";
       while (std::find(named.begin(), named.end(), name) != named.end()) name = "fitted_" + name;
       named.push_back(name);
       j["configurations"][c]["fits_json"] = name;
-      WriteFile(staging / name, FilterTableJson(db, db.configurations[c], fitted[c]));
+      WriteFile(staging / name, FilterTableJson(db, db.configurations[c], *fits[c]));
+      with_fits = true;
     }
+    j["format_version"] = with_fits ? kDatabaseFormatVersion : kDatabaseFormatVersionWithoutFits;
     WriteFile(staging / "ship.json", j.dump(2) + "\n");
   });
 }
-
 }  // namespace deckwake::airwake

@@ -2,9 +2,11 @@
 // Reading and writing a ship database folder (docs/ship_database_format.md): ship.json plus CSV
 // tables. Loading validates everything before anything is returned, so a caller either gets a
 // complete database or an InputError naming the file, line/column or field, the value and the rule.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/airwake/filter_table_io.h"
 #include "engine/airwake/ship_database.h"
 
 namespace deckwake::airwake {
@@ -27,12 +29,20 @@ void RequireNewDatabaseDirectory(const std::string& directory);
 /// complete, so a failure leaves no partial database. Output is byte-deterministic.
 void WriteShipDatabase(const ShipDatabase& database, const std::string& directory);
 
-struct FittedConfiguration;
 
 /// Writes a copy of the database loaded from `database.directory` with the fitted filters added:
 /// every file ship.json names is copied byte for byte, ship.json gains format_version 2 and a
 /// `fits_json` per configuration, and each configuration's fits file is written. Staged and renamed
 /// like WriteShipDatabase; the source folder is never written. `fitted` has one entry per configuration.
 void WriteFittedDatabase(const ShipDatabase& database, const std::vector<FittedConfiguration>& fitted, const std::string& directory);
+
+/// The general writer behind both: with `copy_from` a database folder, every file its ship.json names
+/// is copied byte for byte and its ship.json kept; configurations of `database` from
+/// `first_new_configuration` on (those beyond the copied folder's) are appended with their tables
+/// written from memory. With `copy_from` empty, `database` is written whole (ship.json, boundary layer,
+/// tables) and `first_new_configuration` must be 0. A configuration with an entry in `fits` gets its
+/// fits file; ship.json is version 2 when any configuration has one. Staged and renamed as above.
+void WriteDatabaseCopy(const ShipDatabase& database, const std::string& copy_from, std::size_t first_new_configuration,
+                       const std::vector<std::optional<FittedConfiguration>>& fits, const std::string& directory);
 
 }  // namespace deckwake::airwake
