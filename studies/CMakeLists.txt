@@ -3,6 +3,7 @@
 add_library(deckwake_studies
   synth/synthetic_frigate.cpp
   wake/point_wake_history.cpp
+  wake/grid_wake_history.cpp
   wake/wind_condition_input.cpp
   trial/trial_spec.cpp
   trial/air_sampler.cpp
@@ -17,7 +18,11 @@ add_library(deckwake_studies
   study/run_report.cpp
   fit/measured_records.cpp
   fit/database_fit.cpp
+  fit/database_import.cpp
+  fit/probe_records.cpp
   cli/fit_command.cpp
+  cli/import_command.cpp
+  cli/export_command.cpp
   cli/fly_command.cpp
   cli/pilot_command.cpp
   cli/study_commands.cpp

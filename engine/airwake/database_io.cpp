@@ -194,6 +194,50 @@ void SymmetriseSelfMirrorConfigurations(ShipDatabase& db) {
   }
 }
 
+// The ship's own fields, shared by ship.json and a ship description file (LoadShipDescription).
+void ParseGeometry(const io::JsonObject& g, ShipGeometry& geometry) {
+  g.RejectUnknownKeys({"length_m", "beam_m", "hangar_height_m", "hangar_width_m", "deck_length_m", "deck_height_m",
+                       "hangar_face_x_m", "reference_point"});
+  geometry.length_m = g.PositiveNumber("length_m");
+  geometry.beam_m = g.PositiveNumber("beam_m");
+  geometry.hangar_height_m = g.PositiveNumber("hangar_height_m");
+  geometry.hangar_width_m = g.PositiveNumber("hangar_width_m");
+  geometry.deck_length_m = g.PositiveNumber("deck_length_m");
+  geometry.deck_height_m = g.PositiveNumber("deck_height_m");
+  geometry.hangar_face_x_m = g.Number("hangar_face_x_m");
+  geometry.reference_point = g.String("reference_point");
+}
+
+void ParseFacesAndValidity(const io::JsonObject& root, ShipDatabase& db) {
+  const io::JsonObject faces = root.Object("faces");
+  std::vector<std::string> face_keys(std::begin(kFaceNames), std::end(kFaceNames));
+  faces.RejectUnknownKeys(face_keys);
+  for (int f = 0; f < 6; ++f) {
+    const nlohmann::json& v = faces.Raw(kFaceNames[f]);
+    if (v.is_string() && v.get<std::string>() == "held") {
+      db.faces[f] = {true, 0.0};
+    } else if (v.is_number() && v.get<double>() > 0 && std::isfinite(v.get<double>())) {
+      db.faces[f] = {false, v.get<double>()};
+    } else {
+      throw InputError(faces.FieldWhere(kFaceNames[f]), v.dump(),
+                       "must be a transition width in metres (> 0) for an open face, or \"held\" for a face on the ship's "
+                       "structure");
+    }
+  }
+
+  if (root.Has("validity")) {
+    const io::JsonObject v = root.Object("validity");
+    v.RejectUnknownKeys({"mirror_symmetric", "max_interpolation_gap_deg", "speed_similarity"});
+    db.validity.mirror_symmetric = v.BoolOr("mirror_symmetric", true);
+    db.validity.speed_similarity = v.BoolOr("speed_similarity", false);
+    db.validity.max_interpolation_gap_deg = v.NumberOr("max_interpolation_gap_deg", 15.0);
+    if (!(db.validity.max_interpolation_gap_deg > 0)) {
+      throw InputError(v.FieldWhere("max_interpolation_gap_deg"), FormatNumber(db.validity.max_interpolation_gap_deg), "must be > 0");
+    }
+  }
+
+}
+
 }  // namespace
 
 ShipDatabase LoadShipDatabase(const std::string& directory) {
@@ -221,17 +265,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
   db.synthetic = root.Bool("synthetic");
   RequireUnits(root.Object("units"));
 
-  const io::JsonObject g = root.Object("geometry");
-  g.RejectUnknownKeys({"length_m", "beam_m", "hangar_height_m", "hangar_width_m", "deck_length_m", "deck_height_m",
-                       "hangar_face_x_m", "reference_point"});
-  db.geometry.length_m = g.PositiveNumber("length_m");
-  db.geometry.beam_m = g.PositiveNumber("beam_m");
-  db.geometry.hangar_height_m = g.PositiveNumber("hangar_height_m");
-  db.geometry.hangar_width_m = g.PositiveNumber("hangar_width_m");
-  db.geometry.deck_length_m = g.PositiveNumber("deck_length_m");
-  db.geometry.deck_height_m = g.PositiveNumber("deck_height_m");
-  db.geometry.hangar_face_x_m = g.Number("hangar_face_x_m");
-  db.geometry.reference_point = g.String("reference_point");
+  ParseGeometry(root.Object("geometry"), db.geometry);
 
   const io::JsonObject a = root.Object("data_axes");
   a.RejectUnknownKeys({"x", "y", "z", "origin_in_S_m", "description"});
@@ -262,32 +296,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
   map.grid_S = RectilinearGrid(s_axes[0], s_axes[1], s_axes[2]);
   db.grid = map.grid_S;
 
-  const io::JsonObject faces = root.Object("faces");
-  std::vector<std::string> face_keys(std::begin(kFaceNames), std::end(kFaceNames));
-  faces.RejectUnknownKeys(face_keys);
-  for (int f = 0; f < 6; ++f) {
-    const nlohmann::json& v = faces.Raw(kFaceNames[f]);
-    if (v.is_string() && v.get<std::string>() == "held") {
-      db.faces[f] = {true, 0.0};
-    } else if (v.is_number() && v.get<double>() > 0 && std::isfinite(v.get<double>())) {
-      db.faces[f] = {false, v.get<double>()};
-    } else {
-      throw InputError(faces.FieldWhere(kFaceNames[f]), v.dump(),
-                       "must be a transition width in metres (> 0) for an open face, or \"held\" for a face on the ship's "
-                       "structure");
-    }
-  }
-
-  if (root.Has("validity")) {
-    const io::JsonObject v = root.Object("validity");
-    v.RejectUnknownKeys({"mirror_symmetric", "max_interpolation_gap_deg", "speed_similarity"});
-    db.validity.mirror_symmetric = v.BoolOr("mirror_symmetric", true);
-    db.validity.speed_similarity = v.BoolOr("speed_similarity", false);
-    db.validity.max_interpolation_gap_deg = v.NumberOr("max_interpolation_gap_deg", 15.0);
-    if (!(db.validity.max_interpolation_gap_deg > 0)) {
-      throw InputError(v.FieldWhere("max_interpolation_gap_deg"), FormatNumber(db.validity.max_interpolation_gap_deg), "must be > 0");
-    }
-  }
+  ParseFacesAndValidity(root, db);
 
   db.boundary_layer = LoadBoundaryLayer((dir / root.String("boundary_layer_csv")).string(), db.reference_height_m);
 
@@ -349,6 +358,24 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
 }  // namespace deckwake::airwake
 
 namespace deckwake::airwake {
+
+ShipDatabase LoadShipDescription(const std::string& path) {
+  const nlohmann::json root_json = io::ReadJsonFile(path);
+  const io::JsonObject root(root_json, path);
+  root.RejectUnknownKeys({"format", "name", "description", "geometry", "reference_height_m", "faces", "validity", "boundary_layer_csv"});
+  root.RequireFormat(kShipDescriptionFormatName);
+  ShipDatabase db;
+  db.name = root.String("name");
+  db.description = root.StringOr("description", "");
+  ParseGeometry(root.Object("geometry"), db.geometry);
+  db.reference_height_m = root.PositiveNumber("reference_height_m");
+  ParseFacesAndValidity(root, db);
+  db.boundary_layer =
+      LoadBoundaryLayer((fs::path(path).parent_path() / root.String("boundary_layer_csv")).string(), db.reference_height_m);
+  db.data_axes = frames::DataAxes::FromSpec({"+x_S", "+y_S", "+z_S"}, {0.0, 0.0, 0.0}, path);
+  return db;
+}
+
 namespace {
 
 using io::AppendNumber;
@@ -604,6 +631,8 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
     }
     j["format_version"] = with_fits ? kDatabaseFormatVersion : kDatabaseFormatVersionWithoutFits;
     WriteFile(staging / "ship.json", j.dump(2) + "\n");
+    // The result must load as every run loads it, before it is put in place.
+    (void)LoadShipDatabase(staging.string());
   });
 }
 }  // namespace deckwake::airwake

@@ -20,6 +20,14 @@ inline constexpr const char* kDatabaseFormatName = "deckwake-ship-database";
 /// Loads and validates the database in `directory`. @throws InputError.
 ShipDatabase LoadShipDatabase(const std::string& directory);
 
+inline constexpr const char* kShipDescriptionFormatName = "deckwake-ship-description";
+
+/// A ship description for the importers (docs/psd_identification.md sec. 8): the ship fields of
+/// ship.json alone (`name`, `description`, `geometry`, `reference_height_m`, `faces`, `validity`,
+/// `boundary_layer_csv` relative to the file), format "deckwake-ship-description". The result has no
+/// grid and no configurations, and S axes as its data axes. @throws InputError as the loader does.
+ShipDatabase LoadShipDescription(const std::string& path);
+
 /// @throws InputError unless `directory` is absent or an empty directory: deckwake never writes a
 /// database over existing data. WriteShipDatabase checks it too; callers check first to fail before work.
 void RequireNewDatabaseDirectory(const std::string& directory);

@@ -17,5 +17,7 @@ void AddPilotCommand(CLI::App& app, RunStep& run);
 void AddStudyCommands(CLI::App& app, RunStep& run);
 void AddReplayCommand(CLI::App& app, RunStep& run);
 void AddFitCommands(CLI::App& app, RunStep& run);
+void AddImportCommands(CLI::App& app, RunStep& run);
+void AddExportCommands(CLI::App& app, RunStep& run);
 
 }  // namespace deckwake::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   deckwake::cli::AddStudyCommands(app, run);
   deckwake::cli::AddReplayCommand(app, run);
   deckwake::cli::AddFitCommands(app, run);
+  deckwake::cli::AddImportCommands(app, run);
+  deckwake::cli::AddExportCommands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
