@@ -37,17 +37,17 @@ SeriesRecord ReadSeriesCsv(const std::string& path) {
   r.start_s = table.At(0, 0);
   r.time_step_s = table.At(1, 0) - table.At(0, 0);
   if (!(r.time_step_s > 0))
-    throw InputError(table.Where(1, 1) + " (t_s)", FormatNumber(table.At(1, 0)),
+    throw InputError(table.Where(1, 0), FormatNumber(table.At(1, 0)),
                      "time must increase (previous row " + FormatNumber(table.At(0, 0)) + ")");
   // The step from the whole record, so a slow drift is caught as well as a jump.
   r.time_step_s = (table.At(table.row_count() - 1, 0) - r.start_s) / static_cast<double>(table.row_count() - 1);
   for (std::size_t i = 1; i < table.row_count(); ++i) {
     const double t = table.At(i, 0), previous = table.At(i - 1, 0);
     if (!(t > previous))
-      throw InputError(table.Where(i, 1) + " (t_s)", FormatNumber(t), "time must increase (previous row " + FormatNumber(previous) + ")");
+      throw InputError(table.Where(i, 0), FormatNumber(t), "time must increase (previous row " + FormatNumber(previous) + ")");
     const double expected = r.start_s + static_cast<double>(i) * r.time_step_s;
     if (std::abs(t - expected) > kUniformSamplingTolerance * r.time_step_s)
-      throw InputError(table.Where(i, 1) + " (t_s)", FormatNumber(t),
+      throw InputError(table.Where(i, 0), FormatNumber(t),
                        "sampling must be uniform: expected " + FormatNumber(expected) + " for a step of " + FormatNumber(r.time_step_s) + " s");
   }
   for (std::size_t c = 1; c < table.columns.size(); ++c) {
@@ -69,10 +69,10 @@ PsdTableRecord ReadPsdCsv(const std::string& path, double degrees_of_freedom) {
     psd.degrees_of_freedom = degrees_of_freedom;
     for (std::size_t i = 0; i < table.row_count(); ++i) {
       const double f = table.At(i, 0), s = table.At(i, c);
-      if (!(f > 0)) throw InputError(table.Where(i, 1) + " (f_hz)", FormatNumber(f), "must be > 0");
+      if (!(f > 0)) throw InputError(table.Where(i, 0), FormatNumber(f), "must be > 0");
       if (i > 0 && !(f > table.At(i - 1, 0)))
-        throw InputError(table.Where(i, 1) + " (f_hz)", FormatNumber(f), "must be greater than the previous row's " + FormatNumber(table.At(i - 1, 0)));
-      if (!(s >= 0)) throw InputError(table.Where(i, c + 1) + " (" + table.columns[c] + ")", FormatNumber(s), "must be >= 0");
+        throw InputError(table.Where(i, 0), FormatNumber(f), "must be greater than the previous row's " + FormatNumber(table.At(i - 1, 0)));
+      if (!(s >= 0)) throw InputError(table.Where(i, c), FormatNumber(s), "must be >= 0");
       psd.frequency_hz.push_back(f);
       psd.density.push_back(s);
     }

@@ -19,10 +19,10 @@ ProbeRecords ReadProbeCsv(const std::string& probes_path, const std::string& ser
   for (std::size_t i = 0; i < probes.row_count(); ++i) {
     const double id = probes.At(i, 0);
     if (!(id >= 0) || id != std::floor(id) || id > 1e9)
-      throw InputError(probes.Where(i, 1) + " (probe)", FormatNumber(id), "must be a non-negative integer id");
+      throw InputError(probes.Where(i, 0), FormatNumber(id), "must be a non-negative integer id");
     const long probe = static_cast<long>(id);
     if (index_of.count(probe))
-      throw InputError(probes.Where(i, 1) + " (probe)", FormatNumber(id), "repeats probe " + std::to_string(probe) + " (also at line " +
+      throw InputError(probes.Where(i, 0), FormatNumber(id), "repeats probe " + std::to_string(probe) + " (also at line " +
                                                                              std::to_string(probes.lines[index_of[probe]]) + ")");
     index_of[probe] = i;
     r.probe.push_back(probe);
