@@ -20,6 +20,7 @@ add_library(deckwake_studies
   fit/database_fit.cpp
   fit/database_import.cpp
   fit/probe_records.cpp
+  fit/openfoam_probes.cpp
   cli/fit_command.cpp
   cli/import_command.cpp
   cli/export_command.cpp

@@ -1,19 +1,24 @@
 // `deckwake import timeseries`: probe records (CSV) into a database configuration (mean grid, Welch
 // PSDs, fitted filters), in a new database or a copy of an existing one.
+#include <array>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "engine/airwake/database_io.h"
+#include "engine/core/input_error.h"
 #include "engine/io/output_path.h"
+#include "studies/cli/point_argument.h"
 #include "studies/cli/commands.h"
 #include "studies/fit/database_import.h"
+#include "studies/fit/openfoam_probes.h"
 #include "studies/fit/probe_records.h"
 
 namespace deckwake::cli {
 namespace {
 
 struct ImportCommandOptions {
-  std::string probes, series, out;
+  std::string probes, series, out, case_directory, function = "probes", case_axes = "+x_S,+y_S,+z_S", case_origin = "0,0,0";
   fit::ImportOptions import;
 };
 
@@ -70,6 +75,25 @@ void AddImportCommands(CLI::App& app, RunStep& run) {
     run = [] {
       CheckOutput(o, {{o.probes, false}, {o.series, false}});
       return RunImport(o, fit::ReadProbeCsv(o.probes, o.series));
+    };
+  });
+
+  CLI::App* foam = import->add_subcommand("openfoam", "OpenFOAM probes output: CASE/postProcessing/<function>/<time>/U, restarts stitched");
+  foam->add_option("CASE", o.case_directory, "OpenFOAM case folder")->required();
+  foam->add_option("--function", o.function, "Name of the probes function object")->capture_default_str();
+  foam->add_option("--case-axes", o.case_axes, "The case's x, y, z as S axes, e.g. -x_S,+y_S,-z_S")->capture_default_str();
+  foam->add_option("--case-origin-in-s-m", o.case_origin, "The case's origin in S [m] at the records' scale")->capture_default_str();
+  AddImportOptions(foam, o);
+  foam->callback([&run] {
+    run = [] {
+      CheckOutput(o, {{o.case_directory, false}});  // a case is a working folder: a database may be written in it
+      std::array<std::string, 3> axes;
+      std::stringstream in(o.case_axes);
+      for (auto& a : axes)
+        if (!std::getline(in, a, ',')) throw InputError("--case-axes", o.case_axes, "must be three S axes, e.g. +x_S,+y_S,+z_S");
+      const Vec3d origin = ParsePoint("--case-origin-in-s-m", o.case_origin);
+      const frames::DataAxes case_axes = frames::DataAxes::FromSpec(axes, origin, "--case-axes");
+      return RunImport(o, fit::ReadOpenFoamProbes(o.case_directory, o.function, case_axes));
     };
   });
 }

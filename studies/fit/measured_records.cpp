@@ -1,7 +1,9 @@
 #include "studies/fit/measured_records.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "engine/core/demand.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/io/csv_table.h"
@@ -26,6 +28,25 @@ void RequireFirstColumn(const io::CsvTable& table, const char* name) {
 
 }  // namespace
 
+double RequireUniformSampling(const std::vector<double>& t, double tolerance_of_step, double tolerance_of_time,
+                              const std::function<std::string(std::size_t)>& where) {
+  DECKWAKE_DEMAND(t.size() >= 2);
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(t[i] > t[i - 1])) throw InputError(where(i), FormatNumber(t[i]), "time must increase (previous row " + FormatNumber(t[i - 1]) + ")");
+    steps.push_back(t[i] - t[i - 1]);
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double dt = steps[steps.size() / 2];
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double expected = t.front() + static_cast<double>(i) * dt;
+    if (std::abs(t[i] - expected) > tolerance_of_step * dt + tolerance_of_time * std::abs(t[i]))
+      throw InputError(where(i), FormatNumber(t[i]),
+                       "sampling must be uniform: expected " + FormatNumber(expected) + " for a step of " + FormatNumber(dt) + " s");
+  }
+  return dt;
+}
+
 SeriesRecord ReadSeriesCsv(const std::string& path) {
   const io::CsvTable table = io::ReadCsvTable(path);
   RequireFirstColumn(table, "t_s");
@@ -35,21 +56,9 @@ SeriesRecord ReadSeriesCsv(const std::string& path) {
   SeriesRecord r;
   r.path = path;
   r.start_s = table.At(0, 0);
-  r.time_step_s = table.At(1, 0) - table.At(0, 0);
-  if (!(r.time_step_s > 0))
-    throw InputError(table.Where(1, 0), FormatNumber(table.At(1, 0)),
-                     "time must increase (previous row " + FormatNumber(table.At(0, 0)) + ")");
-  // The step from the whole record, so a slow drift is caught as well as a jump.
-  r.time_step_s = (table.At(table.row_count() - 1, 0) - r.start_s) / static_cast<double>(table.row_count() - 1);
-  for (std::size_t i = 1; i < table.row_count(); ++i) {
-    const double t = table.At(i, 0), previous = table.At(i - 1, 0);
-    if (!(t > previous))
-      throw InputError(table.Where(i, 0), FormatNumber(t), "time must increase (previous row " + FormatNumber(previous) + ")");
-    const double expected = r.start_s + static_cast<double>(i) * r.time_step_s;
-    if (std::abs(t - expected) > kUniformSamplingTolerance * r.time_step_s)
-      throw InputError(table.Where(i, 0), FormatNumber(t),
-                       "sampling must be uniform: expected " + FormatNumber(expected) + " for a step of " + FormatNumber(r.time_step_s) + " s");
-  }
+  std::vector<double> times(table.row_count());
+  for (std::size_t i = 0; i < table.row_count(); ++i) times[i] = table.At(i, 0);
+  r.time_step_s = RequireUniformSampling(times, kUniformSamplingTolerance, 0.0, [&](std::size_t i) { return table.Where(i, 0); });
   for (std::size_t c = 1; c < table.columns.size(); ++c) {
     r.components.push_back(StripAffixes(table.columns[c], "", "_mps"));
     std::vector<double> v(table.row_count());

@@ -4,6 +4,7 @@
 // component). Both are read with the strict CSV reader (engine/io/csv_table.h): errors name the file,
 // the line and the column.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,16 @@ struct SeriesRecord {
   double sample_rate_hz() const { return 1.0 / time_step_s; }
 };
 
-/// Relative tolerance on the sampling step: |t_i - t_0 - i dt| <= kUniformSamplingTolerance dt.
+/// Tolerance on uniform sampling, as a fraction of the step: |t_i - t_0 - i dt| <= tolerance dt, with dt
+/// the median step (robust to the one bad step being named). CSV records are written by programs at
+/// full precision: 1e-6. OpenFOAM prints times with 6 significant digits by default, so its reader also
+/// allows the printing's rounding, 1e-5 |t|.
 inline constexpr double kUniformSamplingTolerance = 1e-6;
+
+/// The uniform step of `times` [s]. @throws InputError at `where(i)` for the first time that does not
+/// increase or lies off the uniform grid by more than tolerance_of_step x dt + tolerance_of_time x |t|.
+double RequireUniformSampling(const std::vector<double>& times, double tolerance_of_step, double tolerance_of_time,
+                              const std::function<std::string(std::size_t)>& where);
 
 /// @throws InputError: no component column, a first column other than `t_s`, fewer than 16 samples,
 ///   non-increasing or non-uniform time (the first offending line), or any malformed cell.

@@ -1,6 +1,7 @@
 // `deckwake export timeseries` and `deckwake import timeseries` end to end: the real binary, real files.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -91,6 +92,39 @@ TEST(ImportCommand, MalformedRecordsAreRefusedWithFileAndLineAndNothingIsWritten
   const auto grid = RunDeckwake("import timeseries" + common + " --out " + e.dir.Sub("y"));
   EXPECT_EQ(grid.exit_code, 1);
   EXPECT_NE(grid.output.find("must be the --from database's grid"), std::string::npos) << grid.output;
+}
+
+TEST(ImportCommand, OpenFoamProbesBecomeAConfiguration) {
+  // A case whose probes sit on a 2 x 2 x 2 grid of the test database's cell, written as OpenFOAM's
+  // probes function object writes them; velocities a mean plus a fixed pseudo-random sequence.
+  testing::TemporaryDirectory dir;
+  const std::string db = testing::WriteTestDatabase(dir.Sub("db"));
+  std::filesystem::create_directories(dir.Sub("case/postProcessing/probes/0"));
+  std::string text;
+  int probe = 0;
+  for (double x : {-12.0, -6.0})
+    for (double y : {0.0, 6.0})
+      for (double z : {-8.0, -2.0}) text += "# Probe " + std::to_string(probe++) + " (" + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + ")\n";
+  text += "#           Probe             0             1\n#            Time\n";
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
+  };
+  for (int k = 1; k <= 512; ++k) {
+    text += std::to_string(k * 0.125);
+    for (int p = 0; p < 8; ++p) text += " (" + std::to_string(-20 + next()) + " " + std::to_string(next()) + " " + std::to_string(1 + next()) + ")";
+    text += "\n";
+  }
+  testing::WriteFile(dir.Sub("case/postProcessing/probes/0/U"), text);
+  const auto r = RunDeckwake("import openfoam " + dir.Sub("case") + " --free-stream-mps 20 --wind-kt 40 --beta-deg 0 --ship " + db +
+                             " --segment 64 --out " + dir.Sub("case/db"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("8 probes x 512 samples"), std::string::npos) << r.output;
+  const airwake::ShipDatabase loaded = airwake::LoadShipDatabase(dir.Sub("case/db"));
+  ASSERT_EQ(loaded.configurations.size(), 1u);
+  // The mean of u is about -20 m/s over U = 20 m/s, along S x.
+  EXPECT_NEAR(loaded.configurations[0].mean_ratio_S[0].x, -1.0, 0.01);
 }
 
 }  // namespace
