@@ -3,6 +3,7 @@ add_library(deckwake_engine
   airwake/airwake_model.cpp
   airwake/boundary_layer.cpp
   airwake/database_io.cpp
+  airwake/correlation_table_io.cpp
   airwake/filter_table_io.cpp
   airwake/filter_turbulence.cpp
   airwake/grid_mapping.cpp

@@ -11,6 +11,7 @@
 #include <map>
 #include <utility>
 
+#include "engine/airwake/correlation_table_io.h"
 #include "engine/airwake/filter_table_io.h"
 #include "engine/airwake/grid_mapping.h"
 #include "engine/airwake/validity_domain.h"
@@ -256,7 +257,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
                      "unsupported; this deckwake reads versions " + std::to_string(kDatabaseFormatVersionWithoutFits) + " and " +
                          std::to_string(kDatabaseFormatVersion));
   }
-  const bool with_fits = version == kDatabaseFormatVersion;
+  const bool version_2 = version == kDatabaseFormatVersion;
 
   ShipDatabase db;
   db.directory = directory;
@@ -304,8 +305,8 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
   if (configs.empty()) throw InputError(root.FieldWhere("configurations"), "[]", "needs at least one configuration");
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const io::JsonObject cj = root.Element("configurations", c);
-    if (with_fits)
-      cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv", "fits_json"});
+    if (version_2)
+      cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv", "fits_json", "correlation"});
     else
       cj.RejectUnknownKeys({"name", "wind_kt", "beta_deg", "phi_deg", "sideslip_reach_deg", "mean_csv", "psd_csv"});
     Configuration config;
@@ -316,7 +317,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
     config.sideslip_reach_deg = cj.NumberOr("sideslip_reach_deg", db.validity.max_interpolation_gap_deg);
     config.mean_csv = cj.String("mean_csv");
     config.psd_csv = cj.String("psd_csv");
-    if (with_fits) config.fits_json = cj.StringOr("fits_json", "");
+    if (version_2) config.fits_json = cj.StringOr("fits_json", "");
     if (config.beta_deg <= -180 || config.beta_deg > 180) {
       throw InputError(cj.FieldWhere("beta_deg"), FormatNumber(config.beta_deg), "must lie in (-180, 180]");
     }
@@ -337,6 +338,7 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
     LoadMean(config, (dir / config.mean_csv).string(), map);
     LoadPsd(config, (dir / config.psd_csv).string(), map);
     if (!config.fits_json.empty()) config.filters = LoadFilterTable((dir / config.fits_json).string(), map, db, config);
+    if (version_2 && cj.Has("correlation")) config.correlation = LoadCorrelationTable(cj.Object("correlation"), directory, db.grid);
     // The ship's own effect (seed 000 sec. 3.2): Delta = Um - f(h) e_rel, with the free stream
     // horizontal in W and expressed in the configuration's banked ship frame.
     const ship::ShipPose banked = ship::ShipPose::AtRest(db.geometry.deck_height_m, units::DegToRad(config.phi_deg));
@@ -591,6 +593,7 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
     for (const auto& c : j["configurations"]) {
       for (const char* key : {"mean_csv", "psd_csv", "fits_json"})
         if (c.contains(key)) named.push_back(c[key].get<std::string>());
+      if (c.contains("correlation")) named.push_back(c["correlation"]["coefficients_csv"].get<std::string>());
     }
   } else {
     DECKWAKE_DEMAND(first_new_configuration == 0);
@@ -616,9 +619,16 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
       named.push_back(config.mean_csv);
       named.push_back(config.psd_csv);
       j["configurations"].push_back(ConfigurationJson(config));
+      if (config.correlation) {
+        if (std::find(named.begin(), named.end(), config.correlation->csv) != named.end())
+          throw InputError(directory, config.correlation->csv, "is already a file of the database");
+        named.push_back(config.correlation->csv);
+        WriteFile(staging / config.correlation->csv, CorrelationCsv(db.grid, *config.correlation));
+        j["configurations"].back()["correlation"] = CorrelationJson(*config.correlation);
+      }
     }
-    bool with_fits = false;
-    for (const auto& c : j["configurations"]) with_fits = with_fits || c.contains("fits_json");
+    bool version_2 = false;
+    for (const auto& c : j["configurations"]) version_2 = version_2 || c.contains("fits_json") || c.contains("correlation");
     for (std::size_t c = 0; c < db.configurations.size(); ++c) {
       if (!fits[c]) continue;
       // A fits file name that another file already uses gets a prefix.
@@ -627,9 +637,9 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
       named.push_back(name);
       j["configurations"][c]["fits_json"] = name;
       WriteFile(staging / name, FilterTableJson(db, db.configurations[c], *fits[c]));
-      with_fits = true;
+      version_2 = true;
     }
-    j["format_version"] = with_fits ? kDatabaseFormatVersion : kDatabaseFormatVersionWithoutFits;
+    j["format_version"] = version_2 ? kDatabaseFormatVersion : kDatabaseFormatVersionWithoutFits;
     WriteFile(staging / "ship.json", j.dump(2) + "\n");
     // The result must load as every run loads it, before it is put in place.
     (void)LoadShipDatabase(staging.string());

@@ -38,12 +38,32 @@ FilterTurbulence::FilterTurbulence(const AirwakeModel& model, const WakeState& s
       throw InputError("--turbulence filters", c.name,
                        "configuration has no spectral filters: fit the database first (deckwake db fit " + db.directory + " --out DIR)");
   }
+  DECKWAKE_DEMAND(!(options.correlated && options.identical_phases));
+  if (options.correlated)
+    for (int k = 0; k < state.answer.count; ++k) {
+      const Configuration& c = db.configurations[state.answer.weights[k].configuration];
+      if (!c.correlation)
+        throw InputError("turbulence phase correlated", c.name,
+                         "configuration has no spatial correlation model: import time histories (deckwake import) to measure one");
+    }
   std::uint32_t key = 0;
-  for (const Configuration& c : db.configurations) {
+  for (std::uint32_t ci = 0; ci < db.configurations.size(); ++ci) {
+    const Configuration& c = db.configurations[ci];
     config_offset_.push_back(key);
-    key += 2u * static_cast<std::uint32_t>(c.filters ? c.filters->filters.size() : 0);  // plain and mirrored
+    const std::size_t filters = c.filters ? c.filters->filters.size() : 0;
+    key += 2u * static_cast<std::uint32_t>(filters);  // plain and mirrored
+    if (!options.correlated) continue;
+    // Each filter's component: the component of the nodes that use it (groups never mix components).
+    std::vector<int> component(filters, 0);
+    if (c.filters)
+      for (std::size_t k = 0; k < c.filters->node.size(); ++k) component[c.filters->node[k].filter] = static_cast<int>(k % 3);
+    for (std::size_t f = 0; f < filters; ++f)
+      for (int m = 0; m < 2; ++m) key_configuration_.push_back(ci), key_component_.push_back(component[f]);
   }
   wake_keys_ = key;
+  key_active_.assign(wake_keys_, 0);
+  active_keys_.reserve(wake_keys_);
+  positions_S_.resize(static_cast<std::size_t>(options.point_count));
   DECKWAKE_DEMAND_MSG(wake_keys_ + kAtmosphereForms < (1u << 19), "too many filters for the Philox slot layout");
   const int point_slots = options.identical_phases ? 1 : options.point_count;
   DECKWAKE_DEMAND(point_slots >= 1 && point_slots < (1 << 11));
@@ -67,6 +87,10 @@ FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t k
     for (int i = 0; i < p.filter.order; ++i) p.output += p.filter.C[i] * p.state[i];
     index = static_cast<int>(processes_.size());
     processes_.push_back(p);
+    if (options_.correlated && key < wake_keys_ && !key_active_[key]) {
+      key_active_[key] = 1;
+      active_keys_.push_back(key);
+    }
   }
   return processes_[static_cast<std::size_t>(index)];
 }
@@ -204,11 +228,50 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
     }
   }
   // Advance every active process with this step's noise.
+  for (std::size_t q = 0; q < p_S.size(); ++q) positions_S_[q] = p_S[q];
   ++step_;
+  if (options_.correlated)
+    for (std::uint32_t key : active_keys_) AdvanceCorrelated(key);
   double z[turbulence::kMaxFilterOrder];
   for (Process& p : processes_) {
+    if (options_.correlated && (p.slot & 0xFFFFFu) < wake_keys_) continue;  // advanced above
     turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot, step_, p.filter.order, z);
     turbulence::StepFilter(p.filter, p.state, z);  // returns the old output; the new one is C x
+    double y = 0;
+    for (int k = 0; k < p.filter.order; ++k) y += p.filter.C[k] * p.state[k];
+    p.output = y;
+  }
+}
+
+void FilterTurbulence::AdvanceCorrelated(std::uint32_t key) {
+  constexpr int kMaxPoints = 16, K = turbulence::kMaxFilterOrder;
+  const std::size_t keys = wake_keys_ + kAtmosphereForms;
+  int members[kMaxPoints];
+  int count = 0;
+  for (int q = 0; q < options_.point_count && count < kMaxPoints; ++q)
+    if (index_[static_cast<std::size_t>(q) * keys + key] >= 0) members[count++] = q;
+  DECKWAKE_DEMAND_MSG(count <= kMaxPoints, "correlated turbulence supports at most 16 points");
+  const turbulence::CorrelationModel& model = model_.database().configurations[key_configuration_[key]].correlation->model;
+  const int component = key_component_[key];
+  // Cholesky factor of rho(p_q - p_r) over the members (lower-triangular, in place).
+  double l[kMaxPoints][kMaxPoints] = {};
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b <= a; ++b) {
+      double sum = model.Rho(component, positions_S_[members[a]] - positions_S_[members[b]]);
+      for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
+      l[a][b] = a == b ? std::sqrt(std::max(sum, 0.0)) : (l[b][b] > 0 ? sum / l[b][b] : 0.0);
+    }
+  double z[kMaxPoints][K];
+  for (int a = 0; a < count; ++a) {
+    const Process& p = processes_[static_cast<std::size_t>(index_[static_cast<std::size_t>(members[a]) * keys + key])];
+    turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot, step_, p.filter.order, z[a]);
+  }
+  for (int a = 0; a < count; ++a) {
+    Process& p = processes_[static_cast<std::size_t>(index_[static_cast<std::size_t>(members[a]) * keys + key])];
+    double xi[K] = {};
+    for (int j = 0; j < p.filter.order; ++j)
+      for (int b = 0; b <= a; ++b) xi[j] += l[a][b] * z[b][j];
+    turbulence::StepFilter(p.filter, p.state, xi);
     double y = 0;
     for (int k = 0; k < p.filter.order; ++k) y += p.filter.C[k] * p.state[k];
     p.output = y;

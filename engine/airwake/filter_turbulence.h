@@ -18,6 +18,13 @@
 //   negative weights are dropped and the others scaled by one factor so that the variance equals the
 //   target's (sum of W_g times each process's variance); the spectral shape then follows the positive
 //   contributions only. A target variance <= 0 gives no turbulence, as the cosine method clips it.
+// Correlated phases (seed 001's spatial correlation): every point has its own processes, as with
+// independent phases, but the white noise driving one (configuration, mirror, filter) at the points is
+// correlated by the configuration's model, rho_c(p_q - p_r) for the filter's component c at the points'
+// current positions, through the Cholesky factor of that matrix (positive definite by construction,
+// engine/turbulence/correlation_model.h). Equal filters driven by noises of correlation rho have
+// outputs of correlation rho, so neighbouring points see partly coherent turbulence. The atmosphere's
+// processes stay independent between points.
 // Processes start from their stationary state the first step they are used and are advanced every step
 // after that. Philox slots: (point slot << 20) | process key; with identical phases every point uses point
 // slot 0 and so shares the processes (each point keeps its own weights), with independent phases each
@@ -48,9 +55,12 @@ class FilterTurbulence {
     std::uint64_t seed = 1, trial_id = 0;
     int point_count = 1;
     bool identical_phases = false;  ///< every point draws from the same processes
+    bool correlated = false;        ///< points have their own processes, their noise correlated by the
+                                    ///< configurations' spatial correlation models (not with identical_phases)
   };
 
-  /// @throws InputError naming the configuration if one that answers `state` has no fitted filters.
+  /// @throws InputError naming the configuration if one that answers `state` has no fitted filters
+  ///   (or, for correlated phases, no correlation model).
   FilterTurbulence(const AirwakeModel& model, const WakeState& state, const Options& options);
 
   /// The fluctuation [m/s, S axes] at each point for the current step, then advances every process.
@@ -97,6 +107,14 @@ class FilterTurbulence {
   std::vector<int> index_;                    // (point slot x key) -> process, -1 if not yet active
   std::vector<Process> processes_;
   std::uint32_t step_ = 0;
+  // Correlated phases: each wake key's configuration and filter component, the keys in use, and the
+  // points' positions at this step.
+  std::vector<std::uint32_t> key_configuration_;
+  std::vector<int> key_component_;
+  std::vector<std::uint32_t> active_keys_;
+  std::vector<char> key_active_;
+  std::vector<Vec3d> positions_S_;
+  void AdvanceCorrelated(std::uint32_t key);
 };
 
 }  // namespace deckwake::airwake

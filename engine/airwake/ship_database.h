@@ -14,6 +14,7 @@
 #include "engine/airwake/rectilinear_grid.h"
 #include "engine/core/vec3.h"
 #include "engine/frames/data_axes.h"
+#include "engine/turbulence/correlation_model.h"
 #include "engine/turbulence/spectral_filter.h"
 
 namespace deckwake::airwake {
@@ -72,6 +73,20 @@ struct FilterTable {
   const NodeFilter& At(std::size_t s_node, int component) const { return node[s_node * 3 + static_cast<std::size_t>(component)]; }
 };
 
+/// Correlation of the simultaneous fluctuations at neighbouring nodes (seed 001), measured from time
+/// histories by the importers, with the model that summarises them (format version 2, `correlation`).
+struct CorrelationPair {
+  std::size_t node = 0;        ///< S node index
+  int axis = 0;                ///< the + neighbour's axis in S (0 x, 1 y, 2 z)
+  double separation_m = 0;     ///< [m]
+  std::array<double, 3> rho{}; ///< [-] u, v, w in S
+};
+struct CorrelationTable {
+  std::string csv;                     ///< file of the pairs, inside the database folder
+  turbulence::CorrelationModel model;  ///< fitted to the pairs
+  std::vector<CorrelationPair> pairs;
+};
+
 struct Configuration {
   std::string name;
   double wind_kt = 0;            ///< [kt] wind-tunnel (relative) wind speed at the reference height
@@ -86,6 +101,7 @@ struct Configuration {
   PsdTable psd;                      ///< as tabulated (symmetrised likewise)
   std::string fits_json;             ///< file name of the filter table (format version 2), empty if none
   std::optional<FilterTable> filters;
+  std::optional<CorrelationTable> correlation;  ///< from time histories only (format version 2)
 };
 
 /// Rules applied to whatever configurations the database holds (engine/airwake/validity_domain.h).

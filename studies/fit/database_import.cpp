@@ -10,6 +10,7 @@
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "fits/fluctuation_psd.h"
+#include "fits/spatial_correlation.h"
 #include "studies/fit/database_fit.h"
 
 namespace deckwake::fit {
@@ -69,6 +70,34 @@ void CheckOptions(const ImportOptions& o) {
   if (!std::isfinite(o.phi_deg) || std::abs(o.phi_deg) > 45) throw InputError("--phi-deg", FormatNumber(o.phi_deg), "must lie in [-45, 45]");
   if (!(o.group_tolerance_db >= 0) || !std::isfinite(o.group_tolerance_db))
     throw InputError("--group-tolerance-db", FormatNumber(o.group_tolerance_db), "must be a finite number >= 0");
+}
+
+void CorrelationTableFrom(const ProbeRecords& r, const airwake::RectilinearGrid& grid, const std::vector<long>& probe_of_node,
+                          airwake::Configuration& c) {
+  airwake::CorrelationTable t;
+  t.csv = "correlation_" + c.name + ".csv";
+  for (std::size_t ix = 0; ix < grid.size(0); ++ix)
+    for (std::size_t iy = 0; iy < grid.size(1); ++iy)
+      for (std::size_t iz = 0; iz < grid.size(2); ++iz) {
+        const std::size_t index[3] = {ix, iy, iz};
+        const std::size_t n = grid.NodeIndex(ix, iy, iz);
+        for (int a = 0; a < 3; ++a) {
+          if (index[a] + 1 >= grid.size(a)) continue;
+          std::size_t next[3] = {ix, iy, iz};
+          ++next[a];
+          const std::size_t m = grid.NodeIndex(next[0], next[1], next[2]);
+          airwake::CorrelationPair p;
+          p.node = n;
+          p.axis = a;
+          p.separation_m = grid.axis(a)[index[a] + 1] - grid.axis(a)[index[a]];
+          for (int i = 0; i < 3; ++i)
+            p.rho[i] = fits::CorrelationCoefficient(r.velocity_mps[static_cast<std::size_t>(probe_of_node[n])][i],
+                                                    r.velocity_mps[static_cast<std::size_t>(probe_of_node[m])][i]);
+          t.pairs.push_back(p);
+        }
+      }
+  t.model = fits::FitCorrelationModel(t.pairs, r.source + ": correlation");
+  c.correlation = std::move(t);
 }
 
 }  // namespace
@@ -176,6 +205,8 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
       for (std::size_t k = 0; k < psd.density.size(); ++k) row[k] = psd.density[k] / frequency_factor;
     }
   }
+  // Spatial correlation between each node and its + neighbour on every axis (seed 001), and its model.
+  CorrelationTableFrom(r, grid, probe_of_node, c);
   db.configurations.push_back(c);
 
   // The new configuration's filters, fitted against its own tables.

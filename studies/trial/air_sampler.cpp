@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/input_error.h"
 #include "engine/core/units.h"
 
 namespace deckwake::trial {
@@ -29,11 +30,14 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
       const std::size_t steps = static_cast<std::size_t>(spec.duration_s / spec.time_step_s) + 2;
       history_.emplace(3, std::min<std::size_t>(steps, static_cast<std::size_t>(40.0 / spec.time_step_s) + 2), spec.time_step_s);
     }
+    if (spec.phase == TurbulencePhase::kCorrelated && spec.turbulence_method != turbulence::TurbulenceMethod::kFilters)
+      throw InputError("turbulence.phase", "correlated", "needs turbulence.method filters (the correlation drives the filters' noise)");
     if (spec.turbulence_method == turbulence::TurbulenceMethod::kFilters) {
       // Identical phases: every point draws on the same processes; convected: one point's processes.
       filters_.emplace(wake, s0,
                        airwake::FilterTurbulence::Options{spec.time_step_s, spec.seed, spec.trial_id, convected_ ? 1 : point_count_,
-                                                          spec.phase == TurbulencePhase::kIdentical});
+                                                          spec.phase == TurbulencePhase::kIdentical,
+                                                          spec.phase == TurbulencePhase::kCorrelated && point_count_ > 1});
       turbulence_.resize(3);
       return;
     }

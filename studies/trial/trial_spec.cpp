@@ -137,8 +137,11 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
     t.RejectUnknownKeys({"enabled", "method", "phase", "terms"});
     if (t.Has("method")) s.turbulence_method = static_cast<turbulence::TurbulenceMethod>(t.Choice("method", {"cosines", "filters"}));
     s.turbulence = t.BoolOr("enabled", true);
-    constexpr TurbulencePhase kPhases[] = {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected};
-    if (t.Has("phase")) s.phase = kPhases[t.Choice("phase", {"identical", "independent", "convected"})];
+    constexpr TurbulencePhase kPhases[] = {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected,
+                                           TurbulencePhase::kCorrelated};
+    if (t.Has("phase")) s.phase = kPhases[t.Choice("phase", {"identical", "independent", "convected", "correlated"})];
+    if (s.phase == TurbulencePhase::kCorrelated && s.turbulence_method != turbulence::TurbulenceMethod::kFilters)
+      throw InputError(t.FieldWhere("phase"), "correlated", "needs \"method\": \"filters\" (the correlation drives the filters' noise)");
     const double terms = t.NumberOr("terms", 128);
     if (terms < 1 || terms > 4096 || terms != std::floor(terms)) throw InputError(t.FieldWhere("terms"), FormatNumber(terms), "must be an integer in [1, 4096]");
     s.turbulence_terms = static_cast<std::size_t>(terms);

@@ -19,8 +19,9 @@ enum class Coupling { kMassPoint, kMultiElement };
 /// Turbulence phase between the sampled points (seed 000 sec. 3.2 leaves it open): the same phases
 /// everywhere (what seed 000 flew), independent phases per point, or convected: one field frozen in
 /// the air flowing past the helicopter, seen by each point a convection time after the most upstream
-/// one (scaled to the point's local turbulence level).
-enum class TurbulencePhase { kIdentical, kIndependent, kConvected };
+/// one (scaled to the point's local turbulence level), or correlated: each point its own filter processes
+/// with their noise correlated by the database's spatial correlation model (turbulence method filters only).
+enum class TurbulencePhase { kIdentical, kIndependent, kConvected, kCorrelated };
 /// Who flies: nobody (controls held at trim) or the multi-loop pilot (engine/pilot/multi_loop_pilot.h).
 enum class PilotType { kOpenLoop, kMultiLoop };
 

@@ -135,5 +135,65 @@ TEST(FilterTurbulence, IdenticalPhasesShareProcessesAndIndependentOnesDoNot) {
   EXPECT_EQ(2 * same.active_process_count(), apart.active_process_count());
 }
 
+TEST(FilterTurbulence, CorrelatedPhasesGiveTheModelsCorrelationBetweenPoints) {
+  // Two points 3 m apart along x in one cell; every component's model has L = 8 m on each axis, so the
+  // points' filtered fluctuations have the correlation exp(-3 / 8) = 0.687.
+  //
+  // Bound: Bartlett's formula for the sample correlation of two series with the same autocorrelation
+  // r(l): var(rho_hat) = (1 - rho^2)^2 / N x sum_l r(l)^2 (the sum over all lags, here to 2000 steps,
+  // from the filter's exact autocovariance); 5 standard deviations.
+  testing::TemporaryDirectory dir;
+  ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
+  for (Configuration& c : db.configurations) {
+    c.correlation.emplace();
+    for (auto& row : c.correlation->model.length_m) row = {8.0, 8.0, 8.0};
+  }
+  const AirwakeModel model(db);
+  const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0);
+  const WakeState state = model.Resolve({units::KnotsToMps(50), 0.0, 0.0}, pose);
+  const Vec3d points[2] = {{-10.5, 1.5, -5.0}, {-7.5, 1.5, -5.0}};
+  const PointStencil stencils[2] = {model.Stencil(points[0]), model.Stencil(points[1])};
+  const double dt = 1.0 / 16.0;
+  FilterTurbulence correlated(model, state, {dt, 3, 0, 2, false, true});
+  const std::size_t n = 1 << 17;
+  std::vector<double> a(n), b(n);
+  Vec3d out[2];
+  for (std::size_t k = 0; k < n; ++k) {
+    correlated.Step(state, points, stencils, pose, out);
+    a[k] = out[0].z, b[k] = out[1].z;
+  }
+  double ma = 0, mb = 0;
+  for (std::size_t k = 0; k < n; ++k) ma += a[k], mb += b[k];
+  ma /= n, mb /= n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t k = 0; k < n; ++k) sab += (a[k] - ma) * (b[k] - mb), saa += (a[k] - ma) * (a[k] - ma), sbb += (b[k] - mb) * (b[k] - mb);
+  const double rho = std::exp(-3.0 / 8.0);
+  // The autocorrelation of the w filter, sampled at dt: r(l) = C Phi^l P C^T / C P C^T.
+  const turbulence::DiscreteFilter d = turbulence::Discretise(db.configurations[0].filters->filters[2], dt);
+  const int K = turbulence::kMaxFilterOrder, order = d.order;
+  double ft_c[K] = {}, v[K] = {};
+  for (int j = 0; j < order; ++j)
+    for (int i = 0; i < order; ++i) ft_c[j] += d.stationary[i * K + j] * d.C[i];
+  for (int i = 0; i < order; ++i)
+    for (int j = 0; j < order; ++j) v[i] += d.stationary[i * K + j] * ft_c[j];
+  double r0 = 0, sum_r2 = 0;
+  for (int l = 0; l < 2000; ++l) {
+    double r = 0;
+    for (int i = 0; i < order; ++i) r += d.C[i] * v[i];
+    if (l == 0) r0 = r;
+    sum_r2 += (l == 0 ? 1.0 : 2.0) * (r / r0) * (r / r0);
+    double next[K] = {};
+    for (int i = 0; i < order; ++i)
+      for (int j = 0; j < order; ++j) next[i] += d.Phi[i * K + j] * v[j];
+    for (int i = 0; i < order; ++i) v[i] = next[i];
+  }
+  const double sigma = (1 - rho * rho) * std::sqrt(sum_r2 / n);
+  EXPECT_NEAR(sab / std::sqrt(saa * sbb), rho, 5 * sigma);
+  // Without a model, correlated phases are refused.
+  ShipDatabase plain = testing::LoadFilteredTestDatabase(dir.Sub("plain"));
+  const AirwakeModel plain_model(plain);
+  EXPECT_THROW(FilterTurbulence(plain_model, state, {dt, 3, 0, 2, false, true}), InputError);
+}
+
 }  // namespace
 }  // namespace deckwake::airwake

@@ -2,6 +2,9 @@
 // (studies/wake/grid_wake_history.h, spectral filters: Gaussian records of known spectrum), imported
 // (studies/fit/database_import.h) and fitted, gives back the original means, spectra and models.
 //
+// Correlation between the nodes' independent records: 0 within 5 of Bartlett's standard deviation
+// sqrt(sum_l r(l)^2 / N), r the exact normalised autocorrelation.
+//
 // Bounds. PSD: the expected Welch estimate is computed exactly from the sampled process's
 // autocovariance R(l) = C Phi^l P C^T (the window's leakage, the segment's mean removal and aliasing
 // included: E|X_k|^2 = sum_m,n v_m conj(v_n) R(m - n) with v the windowed, mean-removed DFT kernel);
@@ -30,9 +33,8 @@ namespace {
 constexpr double kRate_Hz = 16;
 constexpr std::size_t kSamples = 1 << 14;
 
-// The expected one-sided Welch density (Hann, segment L, constant detrend) of the filter's output
-// sampled every dt, at bins 1 .. L/2 - 1.
-std::vector<double> ExpectedWelch(const turbulence::ContinuousFilter& filter, double dt, int L) {
+// The autocovariance R(l) = C Phi^l P C^T of the filter's output sampled every dt, l = 0 .. lags - 1.
+std::vector<double> Autocovariance(const turbulence::ContinuousFilter& filter, double dt, int lags) {
   const turbulence::DiscreteFilter d = turbulence::Discretise(filter, dt);
   const int n = d.order, K = turbulence::kMaxFilterOrder;
   // v = P C^T with P = F F^T; then R(l) = C Phi^l v.
@@ -41,8 +43,8 @@ std::vector<double> ExpectedWelch(const turbulence::ContinuousFilter& filter, do
     for (int i = 0; i < n; ++i) ft_c[j] += d.stationary[i * K + j] * d.C[i];
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) v[i] += d.stationary[i * K + j] * ft_c[j];
-  std::vector<double> r(L);
-  for (int l = 0; l < L; ++l) {
+  std::vector<double> r(lags);
+  for (int l = 0; l < lags; ++l) {
     double y = 0;
     for (int i = 0; i < n; ++i) y += d.C[i] * v[i];
     r[l] = y;
@@ -51,6 +53,13 @@ std::vector<double> ExpectedWelch(const turbulence::ContinuousFilter& filter, do
       for (int j = 0; j < n; ++j) next[i] += d.Phi[i * K + j] * v[j];
     for (int i = 0; i < n; ++i) v[i] = next[i];
   }
+  return r;
+}
+
+// The expected one-sided Welch density (Hann, segment L, constant detrend) of the filter's output
+// sampled every dt, at bins 1 .. L/2 - 1.
+std::vector<double> ExpectedWelch(const turbulence::ContinuousFilter& filter, double dt, int L) {
+  const std::vector<double> r = Autocovariance(filter, dt, L);
   const double pi = std::numbers::pi;
   std::vector<double> w(L);
   double s2 = 0;
@@ -156,6 +165,18 @@ TEST_F(DatabaseImport, RoundTripGivesBackTheMeansAndSpectra) {
       EXPECT_NEAR(imported.mean_ratio_S[q][i], original.mean_ratio_S[n][i], 5 * std::sqrt(s0 / (2 * T)) / v) << "node " << n;
     }
   }
+  // Spatial correlation: the nodes' records are independent draws (trial id = node), so every
+  // neighbour pair's coefficient is 0 within 5 Bartlett standard deviations (rho = 0: sqrt(sum r^2 / N)).
+  ASSERT_TRUE(imported.correlation.has_value());
+  EXPECT_EQ(imported.correlation->pairs.size(), 12u);  // 4 pairs along each axis of a 2 x 2 x 2 grid
+  for (const airwake::CorrelationPair& pair : imported.correlation->pairs)
+    for (int i = 0; i < 3; ++i) {
+      // Bartlett's sum over lags of the normalised autocorrelation squared, from the exact autocovariance.
+      const std::vector<double> r = Autocovariance(filters.filters[filters.At(0, i).filter], 1.0 / kRate_Hz, 4096);
+      double sum_r2 = 0;
+      for (std::size_t l = 0; l < r.size(); ++l) sum_r2 += (l == 0 ? 1.0 : 2.0) * (r[l] / r[0]) * (r[l] / r[0]);
+      EXPECT_NEAR(pair.rho[i], 0.0, 5 * std::sqrt(sum_r2 / kSamples)) << "pair at node " << pair.node << " axis " << pair.axis;
+    }
   // The fits of the imported tables pass (a perfect model fails 0.1 % at the floor) and every node has a filter.
   const nlohmann::json& summary = rt.imported.fits.back()->summary;
   EXPECT_GE(summary["passed"].get<std::size_t>(), 23u) << summary.dump();
@@ -169,6 +190,9 @@ TEST_F(DatabaseImport, TheImportedDatabaseLoadsAndFromAddsAConfigurationToACopy)
   ASSERT_EQ(loaded.configurations.size(), 1u);
   EXPECT_TRUE(loaded.configurations[0].filters.has_value());
   EXPECT_EQ(loaded.grid.node_count(), 8u);
+  ASSERT_TRUE(loaded.configurations[0].correlation.has_value());  // written and read back
+  EXPECT_EQ(loaded.configurations[0].correlation->pairs.size(), 12u);
+  EXPECT_EQ(loaded.configurations[0].correlation->model.length_m, rt.imported.db.configurations.back().correlation->model.length_m);
   EXPECT_EQ(loaded.data_axes.Spec(), rt.original.data_axes.Spec());  // the --ship database's frames
   // --from: the original database plus the imported configuration, the original untouched.
   ImportOptions o;

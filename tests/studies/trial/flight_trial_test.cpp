@@ -146,6 +146,19 @@ TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryP
   EXPECT_NE(end[0], end[1]);
   EXPECT_NE(end[0], end[2]);
   EXPECT_NE(end[1], end[2]);
+  // Correlated phases need the database's correlation model; with one they give a fourth trial.
+  s.phase = TurbulencePhase::kCorrelated;
+  EXPECT_THROW(RunTrial(s, wake, *aircraft_), InputError);
+  airwake::ShipDatabase correlated_db = testing::LoadFilteredTestDatabase(dir.Sub("correlated"));
+  for (airwake::Configuration& c : correlated_db.configurations) {
+    c.correlation.emplace();
+    for (auto& row : c.correlation->model.length_m) row = {8.0, 8.0, 8.0};
+  }
+  const airwake::AirwakeModel correlated_wake(correlated_db);
+  const TrialResult c1 = RunTrial(s, correlated_wake, *aircraft_), c2 = RunTrial(s, correlated_wake, *aircraft_);
+  EXPECT_EQ(c1.samples.back().p_S, c2.samples.back().p_S);
+  for (const Vec3d& e : end) EXPECT_NE(c1.samples.back().euler_rad, e);
+  s.phase = TurbulencePhase::kConvected;
   // The same trial with cosines differs (another synthesis of the same spectra).
   s.turbulence_method = turbulence::TurbulenceMethod::kCosines;
   EXPECT_NE(RunTrial(s, wake, *aircraft_).samples.back().euler_rad, end[2]);

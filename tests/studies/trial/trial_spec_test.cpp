@@ -75,6 +75,8 @@ TEST(TrialSpec, TurbulenceMethodIsCosinesUnlessFiltersAreAskedFor) {
   EXPECT_EQ(s.turbulence_method, turbulence::TurbulenceMethod::kFilters);
   EXPECT_EQ(s.phase, TurbulencePhase::kConvected);
   ExpectRefused(dir, filters, "\"filters\"", "\"filter\"", "/turbulence/method");
+  // Correlated phases drive the filters' noise: refused with cosines.
+  ExpectRefused(dir, base, "\"convected\"", "\"correlated\"", "needs \"method\": \"filters\"");
 }
 
 // The shipped example flights (studies/flights/) load, and carry seed 000 sec. 4's set-up: the
