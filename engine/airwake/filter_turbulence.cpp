@@ -14,6 +14,8 @@ namespace deckwake::airwake {
 namespace {
 
 constexpr std::uint32_t kAtmosphereForms = 5;  ///< u: long, trans; v: long, trans; w: trans
+constexpr std::uint32_t kCorrectionKeys = 3;   ///< the high-frequency correction's u, v, w
+constexpr std::uint32_t kExtraKeys = kAtmosphereForms + kCorrectionKeys;  ///< keys after the wake's
 constexpr std::uint32_t kStationarySlotBit = 0x80000000u;
 constexpr const char* kComponentNames[3] = {"u", "v", "w"};
 
@@ -64,17 +66,17 @@ FilterTurbulence::FilterTurbulence(const AirwakeModel& model, const WakeState& s
   key_active_.assign(wake_keys_, 0);
   active_keys_.reserve(wake_keys_);
   positions_S_.resize(static_cast<std::size_t>(options.point_count));
-  DECKWAKE_DEMAND_MSG(wake_keys_ + kAtmosphereForms < (1u << 19), "too many filters for the Philox slot layout");
+  DECKWAKE_DEMAND_MSG(wake_keys_ + kExtraKeys < (1u << 19), "too many filters for the Philox slot layout");
   const int point_slots = options.identical_phases ? 1 : options.point_count;
   DECKWAKE_DEMAND(point_slots >= 1 && point_slots < (1 << 11));
-  index_.assign(static_cast<std::size_t>(point_slots) * (wake_keys_ + kAtmosphereForms), -1);
+  index_.assign(static_cast<std::size_t>(point_slots) * (wake_keys_ + kExtraKeys), -1);
   // Room for every process a trial could plausibly use, so that Step() does not allocate.
   processes_.reserve(std::min<std::size_t>(index_.size(), 4096));
 }
 
 template <typename MakeFilter>
 FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t key, const MakeFilter& make_filter) {
-  int& index = index_[static_cast<std::size_t>(point_slot) * (wake_keys_ + kAtmosphereForms) + key];
+  int& index = index_[static_cast<std::size_t>(point_slot) * (wake_keys_ + kExtraKeys) + key];
   if (index < 0) {
     Process p;
     p.filter = make_filter();
@@ -224,6 +226,15 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
           if (terms[t].weight > 0) value += std::sqrt(terms[t].weight) * processes_[static_cast<std::size_t>(terms[t].process)].output;
         value *= scale;
       }
+      // The high-frequency correction: an independent band-pass process per point and component.
+      const turbulence::HighFrequencyCorrection& hf = options_.high_frequency;
+      if (hf.enabled() && hf.sigma_ratio[i] > 0) {
+        const Process& p = Use(point_slot, wake_keys_ + kAtmosphereForms + static_cast<std::uint32_t>(i), [&] {
+          return turbulence::Discretise(turbulence::BandPassFilter(hf.center_hz, hf.zeta, hf.sigma_ratio[i] * state.relative.speed_mps),
+                                        options_.time_step_s);
+        });
+        value += p.output;
+      }
       out[q][i] = value;
     }
   }
@@ -245,7 +256,7 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
 
 void FilterTurbulence::AdvanceCorrelated(std::uint32_t key) {
   constexpr int kMaxPoints = 16, K = turbulence::kMaxFilterOrder;
-  const std::size_t keys = wake_keys_ + kAtmosphereForms;
+  const std::size_t keys = wake_keys_ + kExtraKeys;
   int members[kMaxPoints];
   int count = 0;
   for (int q = 0; q < options_.point_count && count < kMaxPoints; ++q)

@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "engine/airwake/airwake_model.h"
+#include "engine/turbulence/high_frequency_correction.h"
 #include "engine/turbulence/spectral_filter.h"
 
 namespace deckwake::airwake {
@@ -57,6 +58,7 @@ class FilterTurbulence {
     bool identical_phases = false;  ///< every point draws from the same processes
     bool correlated = false;        ///< points have their own processes, their noise correlated by the
                                     ///< configurations' spatial correlation models (not with identical_phases)
+    turbulence::HighFrequencyCorrection high_frequency;  ///< seed 001's band-pass correction, when enabled
   };
 
   /// @throws InputError naming the configuration if one that answers `state` has no fitted filters

@@ -111,6 +111,27 @@ DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, do
   return d;
 }
 
+std::vector<double> Autocovariance(const DiscreteFilter& d, int lags) {
+  const int n = d.order, K = kMaxFilterOrder;
+  // v = P C^T with P = F F^T; then R(l) = C Phi^l v.
+  double ft_c[K] = {}, v[K] = {};
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) ft_c[j] += d.stationary[i * K + j] * d.C[i];
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) v[i] += d.stationary[i * K + j] * ft_c[j];
+  std::vector<double> r(static_cast<std::size_t>(lags));
+  for (int l = 0; l < lags; ++l) {
+    double y = 0;
+    for (int i = 0; i < n; ++i) y += d.C[i] * v[i];
+    r[static_cast<std::size_t>(l)] = y;
+    double next[K] = {};
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) next[i] += d.Phi[i * K + j] * v[j];
+    for (int i = 0; i < n; ++i) v[i] = next[i];
+  }
+  return r;
+}
+
 void FilterNormals(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t slot, std::uint32_t draw, int count,
                    double* out) {
   for (int i = 0, block = 0; i < count; i += 2, ++block) {

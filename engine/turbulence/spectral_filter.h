@@ -59,6 +59,10 @@ double StationaryVariance(const ContinuousFilter& filter);
 DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, double time_scale = 1.0,
                           double output_scale = 1.0);
 
+/// The autocovariance R(l) = C Phi^l P C^T of the sampled output at lags l = 0 .. lags - 1 (R(0) is
+/// the variance): what Bartlett's formula and exact expected spectra need.
+std::vector<double> Autocovariance(const DiscreteFilter& filter, int lags);
+
 /// One step: returns y_k = C x_k and advances x by Phi x + G xi (xi: order standard normals).
 /// Templated like the model (DESIGN.md) so the batch kernels run the same code.
 template <typename T>

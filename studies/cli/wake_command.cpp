@@ -20,7 +20,7 @@ namespace deckwake::cli {
 namespace {
 
 struct WakeOptions {
-  std::string database, at, out, psd_out, ship_motion, psd_mode = "interpolated", turbulence = "cosines";
+  std::string database, at, out, psd_out, ship_motion, psd_mode = "interpolated", turbulence = "cosines", hf_correction;
   double wind_kt = 0, beta_deg = 0, phi_deg = 0, ship_speed_kt = 0;
   double duration_s = 60, rate_hz = 20, min_frequency_hz = 0, max_frequency_hz = 0;
   std::uint64_t seed = 1;
@@ -48,6 +48,27 @@ int RunWake(const WakeOptions& o) {
   request.max_frequency_hz = o.max_frequency_hz;
   request.psd_mode = psd_mode;
   request.method = static_cast<turbulence::TurbulenceMethod>(ChoiceIndex("--turbulence", o.turbulence, {"cosines", "filters"}));
+  if (!o.hf_correction.empty()) {
+    // CENTER_HZ,ZETA,RU,RV,RW
+    std::vector<double> v;
+    std::stringstream in(o.hf_correction);
+    std::string part;
+    while (std::getline(in, part, ',')) {
+      std::size_t used = 0;
+      double x = 0;
+      try {
+        x = std::stod(part, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != part.size() || !std::isfinite(x)) throw InputError("--hf-correction", o.hf_correction, "must be CENTER_HZ,ZETA,RU,RV,RW (numbers)");
+      v.push_back(x);
+    }
+    if (v.size() != 5 || !(v[0] > 0) || !(v[1] > 0) || !(v[2] >= 0 && v[2] <= 1) || !(v[3] >= 0 && v[3] <= 1) || !(v[4] >= 0 && v[4] <= 1))
+      throw InputError("--hf-correction", o.hf_correction,
+                       "must be CENTER_HZ,ZETA,RU,RV,RW: centre frequency and damping > 0, sigma ratios in [0, 1]");
+    request.high_frequency = {v[0], v[1], {v[2], v[3], v[4]}};
+  }
   if (!o.ship_motion.empty()) request.motion = ship::ShipMotion::Load(o.ship_motion);
 
   const airwake::ShipDatabase db = airwake::LoadShipDatabase(o.database);
@@ -143,6 +164,8 @@ void AddWakeCommand(CLI::App& app, RunStep& run) {
   wake->add_option("--psd-mode", o.psd_mode, "interpolated (seed 000 sec. 3.1) or zones (real-time, sec. 5)")->capture_default_str();
   wake->add_option("--turbulence", o.turbulence, "cosines (seed 000 sec. 3.1 b) or filters (seed 001; a database fitted by db fit)")
       ->capture_default_str();
+  wake->add_option("--hf-correction", o.hf_correction,
+                   "With filters: seed 001's band-pass correction CENTER_HZ,ZETA,RU,RV,RW (sigma / relative wind per component)");
   wake->add_option("--out", o.out, "Time-history CSV to write")->required();
   wake->add_option("--psd-out", o.psd_out, "Target PSD CSV at the point (f_hz,S_u,S_v,S_w)");
   wake->callback([&run] { run = [] { return RunWake(o); }; });

@@ -37,7 +37,8 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
       filters_.emplace(wake, s0,
                        airwake::FilterTurbulence::Options{spec.time_step_s, spec.seed, spec.trial_id, convected_ ? 1 : point_count_,
                                                           spec.phase == TurbulencePhase::kIdentical,
-                                                          spec.phase == TurbulencePhase::kCorrelated && point_count_ > 1});
+                                                          spec.phase == TurbulencePhase::kCorrelated && point_count_ > 1,
+                                                          spec.high_frequency});
       turbulence_.resize(3);
       return;
     }

@@ -134,7 +134,7 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
   s.coupling = ParseCoupling(o.FieldWhere("coupling"), o.String("coupling"));
   if (o.Has("turbulence")) {
     const io::JsonObject t = o.Object("turbulence");
-    t.RejectUnknownKeys({"enabled", "method", "phase", "terms"});
+    t.RejectUnknownKeys({"enabled", "method", "phase", "terms", "high_frequency_correction"});
     if (t.Has("method")) s.turbulence_method = static_cast<turbulence::TurbulenceMethod>(t.Choice("method", {"cosines", "filters"}));
     s.turbulence = t.BoolOr("enabled", true);
     constexpr TurbulencePhase kPhases[] = {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected,
@@ -142,6 +142,23 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
     if (t.Has("phase")) s.phase = kPhases[t.Choice("phase", {"identical", "independent", "convected", "correlated"})];
     if (s.phase == TurbulencePhase::kCorrelated && s.turbulence_method != turbulence::TurbulenceMethod::kFilters)
       throw InputError(t.FieldWhere("phase"), "correlated", "needs \"method\": \"filters\" (the correlation drives the filters' noise)");
+    if (t.Has("high_frequency_correction")) {
+      const io::JsonObject h = t.Object("high_frequency_correction");
+      h.RejectUnknownKeys({"center_hz", "zeta", "sigma_ratio"});
+      if (s.turbulence_method != turbulence::TurbulenceMethod::kFilters)
+        throw InputError(t.FieldWhere("high_frequency_correction"), "", "needs \"method\": \"filters\"");
+      s.high_frequency.center_hz = h.PositiveNumber("center_hz");
+      s.high_frequency.zeta = h.PositiveNumber("zeta");
+      const std::vector<double> r = h.NumberArray("sigma_ratio");
+      if (r.size() != 3) throw InputError(h.FieldWhere("sigma_ratio"), std::to_string(r.size()) + " numbers", "needs 3 (u, v, w in S)");
+      for (int i = 0; i < 3; ++i) {
+        if (!(r[i] >= 0 && r[i] <= 1))
+          throw InputError(h.FieldWhere("sigma_ratio") + "/" + std::to_string(i), FormatNumber(r[i]), "must lie in [0, 1] (a fraction of the relative wind)");
+        s.high_frequency.sigma_ratio[i] = r[i];
+      }
+      if (!std::isfinite(s.high_frequency.center_hz) || !std::isfinite(s.high_frequency.zeta))
+        throw InputError(h.where(), "", "center_hz and zeta must be finite");
+    }
     const double terms = t.NumberOr("terms", 128);
     if (terms < 1 || terms > 4096 || terms != std::floor(terms)) throw InputError(t.FieldWhere("terms"), FormatNumber(terms), "must be an integer in [1, 4096]");
     s.turbulence_terms = static_cast<std::size_t>(terms);

@@ -10,6 +10,7 @@
 #include "engine/pilot/human_operator.h"
 #include "engine/pilot/reference_trajectory.h"
 #include "engine/ship/ship_motion.h"
+#include "engine/turbulence/high_frequency_correction.h"
 #include "engine/turbulence/turbulence_method.h"
 #include "fits/pilot_gain_synthesis.h"
 
@@ -36,6 +37,7 @@ struct TrialSpec {
   TurbulencePhase phase = TurbulencePhase::kIdentical;
   std::size_t turbulence_terms = 128;
   turbulence::TurbulenceMethod turbulence_method = turbulence::TurbulenceMethod::kCosines;
+  turbulence::HighFrequencyCorrection high_frequency;  ///< seed 001's band-pass correction (filters only)
   Vec3d start_S_m;                  ///< [m] CG start point in the ship frame S
   double speed_kt = 0, sideways_kt = 0, climb_deg = 0, heading_deg = 0;  ///< relative to the ship
   /// With a manoeuvre the start's speeds and heading above are the reference's at t = 0 (the trim's).

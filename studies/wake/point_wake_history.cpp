@@ -126,7 +126,11 @@ PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, con
   if (filters && r.psd_mode == PsdMode::kZones)
     throw InputError("--psd-mode", "zones", "applies to --turbulence cosines only (filters follow the nodes' own spectra)");
   std::optional<airwake::FilterTurbulence> filter_turbulence;
-  if (filters) filter_turbulence.emplace(model, out.initial_state, airwake::FilterTurbulence::Options{o.time_step_s, r.seed, r.trial_id, 1, false});
+  if (r.high_frequency.enabled() && !filters)
+    throw InputError("--hf-correction", "", "applies to --turbulence filters only");
+  if (filters)
+    filter_turbulence.emplace(model, out.initial_state,
+                              airwake::FilterTurbulence::Options{o.time_step_s, r.seed, r.trial_id, 1, false, false, r.high_frequency});
 
   const bool moving = !r.motion.IsStatic();
   const std::size_t n = static_cast<std::size_t>(samples_d);

@@ -8,6 +8,7 @@
 
 #include "engine/airwake/airwake_model.h"
 #include "engine/ship/ship_motion.h"
+#include "engine/turbulence/high_frequency_correction.h"
 #include "engine/turbulence/sum_of_cosines.h"
 #include "engine/turbulence/turbulence_method.h"
 
@@ -32,6 +33,7 @@ struct PointWakeRequest {
   double max_frequency_hz = 0;      ///< [Hz] 0: chosen
   PsdMode psd_mode = PsdMode::kInterpolated;
   turbulence::TurbulenceMethod method = turbulence::TurbulenceMethod::kCosines;  ///< filters: a fitted database
+  turbulence::HighFrequencyCorrection high_frequency;  ///< seed 001's band-pass correction (filters only)
 };
 
 struct PointWakeSample {

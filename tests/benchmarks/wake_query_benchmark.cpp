@@ -161,7 +161,7 @@ void BM_FilterWakeStepSevenPoints(benchmark::State& state) {
   const airwake::AirwakeModel model(db);
   const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m);
   const airwake::WakeState wake = model.Resolve({units::KnotsToMps(50), units::DegToRad(10), 0}, pose);
-  airwake::FilterTurbulence turbulence(model, wake, {0.01, 1, 0, 7, false});
+  airwake::FilterTurbulence turbulence(model, wake, {0.01, 1, 0, 7, false, false, {}});
   std::array<airwake::PointStencil, 7> stencils;
   std::array<Vec3d, 7> out;
   int step = 0;

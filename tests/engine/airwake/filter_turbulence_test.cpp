@@ -39,7 +39,7 @@ void ExpectRecordHasTargetPsd(double beta_deg) {
   const Vec3d p{-9.0, 1.5, -5.0};  // between nodes: x in [-12, -6], y in [0, 6], z in [-8, -2]
   const PointStencil stencil = model.Stencil(p);
   const double dt = 1.0 / 16.0;
-  FilterTurbulence turbulence(model, state, {dt, 7, 3, 1, false});
+  FilterTurbulence turbulence(model, state, {dt, 7, 3, 1, false, false, {}});
   const std::size_t n = 1 << 17;
   std::vector<double> record[3];
   for (auto& r : record) r.resize(n);
@@ -122,7 +122,7 @@ TEST(FilterTurbulence, IdenticalPhasesShareProcessesAndIndependentOnesDoNot) {
   // Two points in the same cell, at the same position: identical phases give the same signal.
   const Vec3d points[2] = {{-9.0, 1.5, -5.0}, {-9.0, 1.5, -5.0}};
   const PointStencil stencils[2] = {model.Stencil(points[0]), model.Stencil(points[1])};
-  FilterTurbulence same(model, state, {0.05, 1, 0, 2, true}), apart(model, state, {0.05, 1, 0, 2, false});
+  FilterTurbulence same(model, state, {0.05, 1, 0, 2, true, false, {}}), apart(model, state, {0.05, 1, 0, 2, false, false, {}});
   Vec3d a[2], b[2];
   for (int k = 0; k < 50; ++k) {
     same.Step(state, points, stencils, pose, a);
@@ -154,7 +154,7 @@ TEST(FilterTurbulence, CorrelatedPhasesGiveTheModelsCorrelationBetweenPoints) {
   const Vec3d points[2] = {{-10.5, 1.5, -5.0}, {-7.5, 1.5, -5.0}};
   const PointStencil stencils[2] = {model.Stencil(points[0]), model.Stencil(points[1])};
   const double dt = 1.0 / 16.0;
-  FilterTurbulence correlated(model, state, {dt, 3, 0, 2, false, true});
+  FilterTurbulence correlated(model, state, {dt, 3, 0, 2, false, true, {}});
   const std::size_t n = 1 << 17;
   std::vector<double> a(n), b(n);
   Vec3d out[2];
@@ -168,31 +168,59 @@ TEST(FilterTurbulence, CorrelatedPhasesGiveTheModelsCorrelationBetweenPoints) {
   double sab = 0, saa = 0, sbb = 0;
   for (std::size_t k = 0; k < n; ++k) sab += (a[k] - ma) * (b[k] - mb), saa += (a[k] - ma) * (a[k] - ma), sbb += (b[k] - mb) * (b[k] - mb);
   const double rho = std::exp(-3.0 / 8.0);
-  // The autocorrelation of the w filter, sampled at dt: r(l) = C Phi^l P C^T / C P C^T.
-  const turbulence::DiscreteFilter d = turbulence::Discretise(db.configurations[0].filters->filters[2], dt);
-  const int K = turbulence::kMaxFilterOrder, order = d.order;
-  double ft_c[K] = {}, v[K] = {};
-  for (int j = 0; j < order; ++j)
-    for (int i = 0; i < order; ++i) ft_c[j] += d.stationary[i * K + j] * d.C[i];
-  for (int i = 0; i < order; ++i)
-    for (int j = 0; j < order; ++j) v[i] += d.stationary[i * K + j] * ft_c[j];
-  double r0 = 0, sum_r2 = 0;
-  for (int l = 0; l < 2000; ++l) {
-    double r = 0;
-    for (int i = 0; i < order; ++i) r += d.C[i] * v[i];
-    if (l == 0) r0 = r;
-    sum_r2 += (l == 0 ? 1.0 : 2.0) * (r / r0) * (r / r0);
-    double next[K] = {};
-    for (int i = 0; i < order; ++i)
-      for (int j = 0; j < order; ++j) next[i] += d.Phi[i * K + j] * v[j];
-    for (int i = 0; i < order; ++i) v[i] = next[i];
-  }
+  // The autocorrelation of the w filter, sampled at dt.
+  const std::vector<double> r = turbulence::Autocovariance(turbulence::Discretise(db.configurations[0].filters->filters[2], dt), 2000);
+  double sum_r2 = 0;
+  for (std::size_t l = 0; l < r.size(); ++l) sum_r2 += (l == 0 ? 1.0 : 2.0) * (r[l] / r[0]) * (r[l] / r[0]);
   const double sigma = (1 - rho * rho) * std::sqrt(sum_r2 / n);
   EXPECT_NEAR(sab / std::sqrt(saa * sbb), rho, 5 * sigma);
   // Without a model, correlated phases are refused.
   ShipDatabase plain = testing::LoadFilteredTestDatabase(dir.Sub("plain"));
   const AirwakeModel plain_model(plain);
-  EXPECT_THROW(FilterTurbulence(plain_model, state, {dt, 3, 0, 2, false, true}), InputError);
+  EXPECT_THROW(FilterTurbulence(plain_model, state, {dt, 3, 0, 2, false, true, {}}), InputError);
+}
+
+TEST(FilterTurbulence, TheHighFrequencyCorrectionAddsItsBandPassProcess) {
+  // The band-pass filter's variance is sigma^2 exactly; with the correction on, the record is the same
+  // record plus an independent band-pass process (it draws on its own Philox slots), whose variance is
+  // (sigma_ratio V)^2 within 5 Bartlett standard deviations and whose Welch PSD peaks at the centre.
+  EXPECT_NEAR(turbulence::StationaryVariance(turbulence::BandPassFilter(2.5, 0.4, 1.3)), 1.69, 1e-9);
+  testing::TemporaryDirectory dir;
+  const ShipDatabase db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
+  const AirwakeModel model(db);
+  const ship::ShipPose pose = ship::ShipPose::AtRest(db.geometry.deck_height_m, 0.0);
+  const WakeState state = model.Resolve({units::KnotsToMps(50), 0.0, 0.0}, pose);
+  const Vec3d p{-9.0, 1.5, -5.0};
+  const PointStencil stencil = model.Stencil(p);
+  const double dt = 1.0 / 32.0, ratio = 0.02;
+  FilterTurbulence plain(model, state, {dt, 5, 0, 1, false, false, {}});
+  FilterTurbulence corrected(model, state, {dt, 5, 0, 1, false, false, {2.5, 0.4, {ratio, ratio, ratio}}});
+  const std::size_t n = 1 << 16;
+  std::vector<double> difference(n);
+  Vec3d a[1], b[1];
+  for (std::size_t k = 0; k < n; ++k) {
+    plain.Step(state, {&p, 1}, {&stencil, 1}, pose, a);
+    corrected.Step(state, {&p, 1}, {&stencil, 1}, pose, b);
+    difference[k] = b[0].x - a[0].x;
+  }
+  double var = 0;
+  for (double d : difference) var += d * d;
+  var /= n;
+  const double sigma = ratio * state.relative.speed_mps;
+  // Bartlett for a variance estimate: var(s^2 / sigma^2) = 2 / N x sum_l r(l)^2, r the band-pass's
+  // exact normalised autocorrelation.
+  const std::vector<double> r = turbulence::Autocovariance(turbulence::Discretise(turbulence::BandPassFilter(2.5, 0.4, 1.0), dt), 4096);
+  double sum_r2 = 0;
+  for (std::size_t l = 0; l < r.size(); ++l) sum_r2 += (l == 0 ? 1.0 : 2.0) * (r[l] / r[0]) * (r[l] / r[0]);
+  EXPECT_NEAR(var / (sigma * sigma), 1.0, 5 * std::sqrt(2.0 * sum_r2 / n));
+  fits::WelchOptions welch;
+  welch.sample_rate_hz = 1.0 / dt;
+  welch.segment_length = 512;
+  const fits::PsdEstimate e = fits::EstimatePsdWelch(difference, welch);
+  std::size_t peak = 1;
+  for (std::size_t k = 1; k < e.density.size(); ++k)
+    if (e.density[k] > e.density[peak]) peak = k;
+  EXPECT_NEAR(e.frequency_hz[peak], 2.5, 0.5);  // a broad peak (zeta 0.4): its maximum within the half-power band
 }
 
 }  // namespace

@@ -77,6 +77,13 @@ TEST(SpectralFilter, StationaryVarianceIsThePsdIntegral) {
   EXPECT_NEAR(Variance(Discretise(f, 0.02, 2.5, 3.0)) / (2.5 * 9.0 * integral), 1.0, 1e-6);
 }
 
+TEST(SpectralFilter, AutocovarianceIsTheFirstOrderClosedForm) {
+  // R(l) = P e^(-a l dt) for a first-order filter.
+  const double a = 2.0, b = 1.5, dt = 0.1;
+  const std::vector<double> r = Autocovariance(Discretise(FirstOrder(a, b, 1.0), dt), 20);
+  for (int l = 0; l < 20; ++l) EXPECT_NEAR(r[l], b * b / (4 * a) * std::exp(-a * l * dt), kTight) << l;
+}
+
 TEST(SpectralFilter, TimeScaleCompressesTheSpectrum) {
   // The filter with A and B scaled by kappa has the PSD |H(f / kappa)|^2.
   ContinuousFilter f = PeakedFilter(), g = f;

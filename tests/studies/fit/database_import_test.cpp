@@ -33,27 +33,9 @@ namespace {
 constexpr double kRate_Hz = 16;
 constexpr std::size_t kSamples = 1 << 14;
 
-// The autocovariance R(l) = C Phi^l P C^T of the filter's output sampled every dt, l = 0 .. lags - 1.
+// The autocovariance of the filter's output sampled every dt (engine/turbulence/spectral_filter.h).
 std::vector<double> Autocovariance(const turbulence::ContinuousFilter& filter, double dt, int lags) {
-  const turbulence::DiscreteFilter d = turbulence::Discretise(filter, dt);
-  const int n = d.order, K = turbulence::kMaxFilterOrder;
-  // v = P C^T with P = F F^T; then R(l) = C Phi^l v.
-  double ft_c[K] = {}, v[K] = {};
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) ft_c[j] += d.stationary[i * K + j] * d.C[i];
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) v[i] += d.stationary[i * K + j] * ft_c[j];
-  std::vector<double> r(lags);
-  for (int l = 0; l < lags; ++l) {
-    double y = 0;
-    for (int i = 0; i < n; ++i) y += d.C[i] * v[i];
-    r[l] = y;
-    double next[K] = {};
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) next[i] += d.Phi[i * K + j] * v[j];
-    for (int i = 0; i < n; ++i) v[i] = next[i];
-  }
-  return r;
+  return turbulence::Autocovariance(turbulence::Discretise(filter, dt), lags);
 }
 
 // The expected one-sided Welch density (Hann, segment L, constant detrend) of the filter's output
