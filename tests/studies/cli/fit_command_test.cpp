@@ -237,6 +237,10 @@ TEST(DbFitCommand, WritesANewFittedDatabaseAndNeverTouchesItsInput) {
   const auto filtered = RunDeckwake("wake " + dir.Sub("fitted") + query + dir.Sub("wake.csv"));
   EXPECT_EQ(filtered.exit_code, 0) << filtered.output;
   EXPECT_NE(filtered.output.find("spectral filters"), std::string::npos) << filtered.output;
+  const auto corrected = RunDeckwake("wake " + dir.Sub("fitted") + query + dir.Sub("wake3.csv") + " --hf-correction 2,0.5,0.01,0.01,0.01");
+  EXPECT_EQ(corrected.exit_code, 0) << corrected.output;
+  EXPECT_NE(testing::ReadFile(dir.Sub("wake3.csv")), testing::ReadFile(dir.Sub("wake.csv")));
+  EXPECT_EQ(RunDeckwake("wake " + dir.Sub("fitted") + query + dir.Sub("wake4.csv") + " --hf-correction 2,0.5,0.01").exit_code, 1);
   const auto unfitted = RunDeckwake("wake " + db + query + dir.Sub("wake2.csv"));
   EXPECT_EQ(unfitted.exit_code, 1) << unfitted.output;
   EXPECT_NE(unfitted.output.find("db fit"), std::string::npos) << unfitted.output;

@@ -75,6 +75,15 @@ TEST(TrialSpec, TurbulenceMethodIsCosinesUnlessFiltersAreAskedFor) {
   EXPECT_EQ(s.turbulence_method, turbulence::TurbulenceMethod::kFilters);
   EXPECT_EQ(s.phase, TurbulencePhase::kConvected);
   ExpectRefused(dir, filters, "\"filters\"", "\"filter\"", "/turbulence/method");
+  // The high-frequency correction: parsed with filters, refused with cosines and out of range.
+  std::string hf = filters;
+  hf.replace(hf.find("\"phase\""), 7, "\"high_frequency_correction\": {\"center_hz\": 3, \"zeta\": 0.5, \"sigma_ratio\": [0.01, 0.02, 0.03]}, \"phase\"");
+  testing::WriteFile(dir.Sub("t.json"), hf);
+  const TrialSpec h = LoadTrialSpec(dir.Sub("t.json"));
+  EXPECT_DOUBLE_EQ(h.high_frequency.center_hz, 3.0);
+  EXPECT_DOUBLE_EQ(h.high_frequency.sigma_ratio[2], 0.03);
+  ExpectRefused(dir, hf, "0.03]", "1.5]", "/turbulence/high_frequency_correction/sigma_ratio/2");
+  ExpectRefused(dir, hf, "\"method\": \"filters\", ", "", "needs \"method\": \"filters\"");
   // Correlated phases drive the filters' noise: refused with cosines.
   ExpectRefused(dir, base, "\"convected\"", "\"correlated\"", "needs \"method\": \"filters\"");
 }
