@@ -133,16 +133,10 @@ void AirwakeModel::AccumulatePsd(const WakeState& state, const Vec3d& p_S, const
     std::fill(out[i].begin(), out[i].end(), 0.0);
   }
   const double speed = state.relative.speed_mps;
-  double ship_share_total = 0.0;
-  for (int k = 0; k < state.answer.count; ++k) {
-    const ConfigurationWeight& cw = state.answer.weights[k];
-    const int m = cw.mirrored ? 1 : 0;
-    const double share = stencil.ship_share[m];
-    ship_share_total += cw.weight * share;
-    if (share == 0.0 || speed <= 0.0) continue;
-    const Configuration& config = db_.configurations[cw.configuration];
+  const double ship_share_total = VisitShipContributions(db_, state, stencil, [&](double weight, const Configuration& config, std::uint32_t,
+                                                                                 int m, double share) {
     const double v_c = units::KnotsToMps(config.wind_kt);
-    const double scale = cw.weight * share * speed * v_c;
+    const double scale = weight * share * speed * v_c;
     const CellWeights& cell = stencil.cell[m];
     const std::vector<double>& f_axis = config.psd.frequency_hz;
     for (std::size_t j = 0; j < frequency_hz.size(); ++j) {
@@ -159,7 +153,7 @@ void AirwakeModel::AccumulatePsd(const WakeState& state, const Vec3d& p_S, const
         out[i][j] += scale * p;
       }
     }
-  }
+  });
   // The rest of the weight is the undisturbed atmosphere (outside the grid, in the transition, or
   // where the rules give the ship less than a full share).
   const double atmosphere_share = 1.0 - ship_share_total;

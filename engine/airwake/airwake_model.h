@@ -46,6 +46,24 @@ struct MeanSample {
   Domain domain = Domain::kBoundaryLayerOnly;  ///< the condition's domain; boundary_layer_only outside the volume
 };
 
+/// Visits every configuration answering `state` at a point: visit(weight, configuration, m, share) with m
+/// = 1 for a mirrored one (its stencil.cell[m], ship_share[m]) and share > 0; returns the ship's total
+/// share sum(weight x share), whose rest 1 - total is the atmosphere's. Shared by the PSD's
+/// accumulation and the spectral filters' blending, so both weigh the configurations alike.
+template <typename Visit>
+double VisitShipContributions(const ShipDatabase& db, const WakeState& state, const PointStencil& stencil, Visit&& visit) {
+  double total = 0.0;
+  for (int k = 0; k < state.answer.count; ++k) {
+    const ConfigurationWeight& cw = state.answer.weights[k];
+    const int m = cw.mirrored ? 1 : 0;
+    const double share = stencil.ship_share[m];
+    total += cw.weight * share;
+    if (share == 0.0 || state.relative.speed_mps <= 0.0) continue;
+    visit(cw.weight, db.configurations[cw.configuration], cw.configuration, m, share);
+  }
+  return total;
+}
+
 class AirwakeModel {
  public:
   /// Keeps a reference: the database must outlive the model (it is immutable and shared by threads).

@@ -114,14 +114,8 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
     keys[count] = key;
     terms[count++] = {process, weight, variance};
   };
-  double ship_share_total = 0;
-  for (int k = 0; k < state.answer.count; ++k) {
-    const ConfigurationWeight& cw = state.answer.weights[k];
-    const int m = cw.mirrored ? 1 : 0;
-    const double share = stencil.ship_share[m];
-    ship_share_total += cw.weight * share;
-    if (share == 0.0 || speed <= 0.0) continue;
-    const Configuration& config = db.configurations[cw.configuration];
+  const double ship_share_total = VisitShipContributions(db, state, stencil, [&](double configuration_weight, const Configuration& config,
+                                                                                std::uint32_t configuration, int m, double share) {
     const FilterTable& table = *config.filters;
     const double v_c = units::KnotsToMps(config.wind_kt);
     const CellWeights& cell = stencil.cell[m];
@@ -132,8 +126,8 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
         throw InputError(table.path + ": node " + DescribeNode(db.grid, db.data_axes, cell.node[n]) + " component " + kComponentNames[i] +
                              " (S axes)",
                          nf.failure, "its fit failed, so its filter is not used; refit the database or use --turbulence cosines");
-      const std::uint32_t key = config_offset_[cw.configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
-      const double weight = cw.weight * share * cell.weight[n] * nf.gain * nf.gain;
+      const std::uint32_t key = config_offset_[configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
+      const double weight = configuration_weight * share * cell.weight[n] * nf.gain * nf.gain;
       // Strouhal similarity: time compressed by V / V_c, output scaled by sqrt(V V_c): variance x V^2.
       if (!activate) {
         add(key, -1, weight, speed * speed * table.variance[nf.filter]);
@@ -144,7 +138,7 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
       });
       add(key, static_cast<int>(&p - processes_.data()), weight, p.variance);
     }
-  }
+  });
   // The atmosphere's share (outside the grid, in the transition, or where the rules give the ship less).
   const double atmosphere_share = 1.0 - ship_share_total;
   if (std::abs(atmosphere_share) > 1e-12) {

@@ -9,20 +9,25 @@
 
 namespace deckwake::cli {
 
-Vec3d ParsePoint(const std::string& option, const std::string& text) {
-  const InputError bad(option, text, "must be three finite numbers X,Y,Z [m] in the ship frame S");
-  if (std::count(text.begin(), text.end(), ',') != 2) throw bad;
-  Vec3d p;
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text, std::size_t count, const std::string& rule) {
+  const InputError bad(option, text, rule);
+  if (static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) != count - 1) throw bad;
+  std::vector<double> values;
   std::stringstream ss(text);
   std::string cell;
-  for (int n = 0; n < 3; ++n) {
+  for (std::size_t n = 0; n < count; ++n) {
     std::getline(ss, cell, ',');
     char* end = nullptr;
     const double v = std::strtod(cell.c_str(), &end);
     if (cell.empty() || *end != '\0' || !std::isfinite(v)) throw bad;
-    p[n] = v;
+    values.push_back(v);
   }
-  return p;
+  return values;
+}
+
+Vec3d ParsePoint(const std::string& option, const std::string& text) {
+  const std::vector<double> v = ParseNumberList(option, text, 3, "must be three finite numbers X,Y,Z [m] in the ship frame S");
+  return {v[0], v[1], v[2]};
 }
 
 }  // namespace deckwake::cli

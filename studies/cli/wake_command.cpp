@@ -49,22 +49,9 @@ int RunWake(const WakeOptions& o) {
   request.psd_mode = psd_mode;
   request.method = static_cast<turbulence::TurbulenceMethod>(ChoiceIndex("--turbulence", o.turbulence, {"cosines", "filters"}));
   if (!o.hf_correction.empty()) {
-    // CENTER_HZ,ZETA,RU,RV,RW
-    std::vector<double> v;
-    std::stringstream in(o.hf_correction);
-    std::string part;
-    while (std::getline(in, part, ',')) {
-      std::size_t used = 0;
-      double x = 0;
-      try {
-        x = std::stod(part, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != part.size() || !std::isfinite(x)) throw InputError("--hf-correction", o.hf_correction, "must be CENTER_HZ,ZETA,RU,RV,RW (numbers)");
-      v.push_back(x);
-    }
-    if (v.size() != 5 || !(v[0] > 0) || !(v[1] > 0) || !(v[2] >= 0 && v[2] <= 1) || !(v[3] >= 0 && v[3] <= 1) || !(v[4] >= 0 && v[4] <= 1))
+    const std::vector<double> v =
+        ParseNumberList("--hf-correction", o.hf_correction, 5, "must be CENTER_HZ,ZETA,RU,RV,RW (five numbers)");
+    if (!(v[0] > 0) || !(v[1] > 0) || !(v[2] >= 0 && v[2] <= 1) || !(v[3] >= 0 && v[3] <= 1) || !(v[4] >= 0 && v[4] <= 1))
       throw InputError("--hf-correction", o.hf_correction,
                        "must be CENTER_HZ,ZETA,RU,RV,RW: centre frequency and damping > 0, sigma ratios in [0, 1]");
     request.high_frequency = {v[0], v[1], {v[2], v[3], v[4]}};

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "engine/airwake/database_io.h"
@@ -102,6 +103,25 @@ TEST_F(FlightTrialTest, SameSeedSameTrialDifferentSeedDifferentTurbulence) {
   EXPECT_NE(a.samples.back().p_S, c.samples.back().p_S);
 }
 
+// Identical, independent and convected phases are three different trials, each reproducible; returns
+// each one's final attitude.
+std::array<Vec3d, 3> ExpectPhasesGiveDistinctReproducibleTrials(TrialSpec s, const airwake::AirwakeModel& wake,
+                                                               const rotorcraft::Aircraft& aircraft) {
+  std::array<Vec3d, 3> end;
+  int k = 0;
+  for (TurbulencePhase phase : {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected}) {
+    s.phase = phase;
+    const TrialResult a = RunTrial(s, wake, aircraft), b = RunTrial(s, wake, aircraft);
+    EXPECT_TRUE(a.trim.converged);
+    EXPECT_EQ(a.samples.back().p_S, b.samples.back().p_S);
+    end[k++] = a.samples.back().euler_rad;
+  }
+  EXPECT_NE(end[0], end[1]);
+  EXPECT_NE(end[0], end[2]);
+  EXPECT_NE(end[1], end[2]);
+  return end;
+}
+
 TEST_F(FlightTrialTest, TurbulencePhaseOptionsGiveDistinctReproducibleTrials) {
   // Multi-element, 40 kt at 10 deg over the deck: identical, independent and convected phases are
   // three different trials, each reproducible.
@@ -110,18 +130,7 @@ TEST_F(FlightTrialTest, TurbulencePhaseOptionsGiveDistinctReproducibleTrials) {
   s.wind_kt = 40;
   s.beta_deg = 10;
   s.start_S_m = {-15, 0, -8};
-  Vec3d end[3];
-  int k = 0;
-  for (TurbulencePhase phase : {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected}) {
-    s.phase = phase;
-    const TrialResult a = RunTrial(s, wake, *aircraft_), b = RunTrial(s, wake, *aircraft_);
-    ASSERT_TRUE(a.trim.converged);
-    EXPECT_EQ(a.samples.back().p_S, b.samples.back().p_S);
-    end[k++] = a.samples.back().euler_rad;
-  }
-  EXPECT_NE(end[0], end[1]);
-  EXPECT_NE(end[0], end[2]);
-  EXPECT_NE(end[1], end[2]);
+  ExpectPhasesGiveDistinctReproducibleTrials(s, wake, *aircraft_);
 }
 
 TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryPhase) {
@@ -134,18 +143,7 @@ TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryP
   s.wind_kt = 40;
   s.beta_deg = 10;
   s.start_S_m = {-6, 0, -8};
-  Vec3d end[3];
-  int k = 0;
-  for (TurbulencePhase phase : {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected}) {
-    s.phase = phase;
-    const TrialResult a = RunTrial(s, wake, *aircraft_), b = RunTrial(s, wake, *aircraft_);
-    ASSERT_TRUE(a.trim.converged);
-    EXPECT_EQ(a.samples.back().p_S, b.samples.back().p_S);
-    end[k++] = a.samples.back().euler_rad;
-  }
-  EXPECT_NE(end[0], end[1]);
-  EXPECT_NE(end[0], end[2]);
-  EXPECT_NE(end[1], end[2]);
+  const std::array<Vec3d, 3> end = ExpectPhasesGiveDistinctReproducibleTrials(s, wake, *aircraft_);
   // Correlated phases need the database's correlation model; with one they give a fourth trial.
   s.phase = TurbulencePhase::kCorrelated;
   EXPECT_THROW(RunTrial(s, wake, *aircraft_), InputError);
