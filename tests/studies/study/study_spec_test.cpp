@@ -30,6 +30,24 @@ TEST(StudySpec, TheShippedStudiesLoad) {
   EXPECT_EQ(d.wod_kt, (std::vector<double>{20, 27.5, 35, 42.5, 50}));
 }
 
+TEST(StudySpec, TrialsCarryTheStudysTurbulenceMethodPhaseAndCorrection) {
+  testing::TemporaryDirectory dir;
+  nlohmann::json study = nlohmann::json::parse(testing::ReadFile(kRoot + "/studies/examples/smoke.json"));
+  study["ship_database"] = kRoot + "/studies/ships/la_fayette_synthetic";
+  study["aircraft"] = kRoot + "/studies/aircraft/lynx.json";
+  study["turbulence"] = {{"method", "filters"}, {"phase", "correlated"},
+                         {"high_frequency_correction", {{"center_hz", 2.0}, {"zeta", 0.5}, {"sigma_ratio", {0.01, 0.01, 0.01}}}}};
+  testing::WriteFile(dir.Sub("study.json"), study.dump());
+  const StudySpec s = LoadStudySpec(dir.Sub("study.json"));
+  const trial::TrialSpec t = TrialOf(s, ExpandCells(s), 5);
+  EXPECT_EQ(t.turbulence_method, turbulence::TurbulenceMethod::kFilters);
+  EXPECT_EQ(t.phase, trial::TurbulencePhase::kCorrelated);
+  EXPECT_DOUBLE_EQ(t.high_frequency.center_hz, 2.0);
+  study["turbulence"] = {{"method", "spectral"}};
+  testing::WriteFile(dir.Sub("study.json"), study.dump());
+  EXPECT_THROW(LoadStudySpec(dir.Sub("study.json")), InputError);
+}
+
 TEST(StudySpec, ShipMotionFilesAreAnAxis) {
   testing::TemporaryDirectory dir;
   testing::WriteFile(dir.Sub("heave.json"),
