@@ -98,7 +98,7 @@ FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t k
 }
 
 int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose,
-                                   int point_slot, int i, bool activate, Term (&terms)[kMaxTerms]) {
+                                   int point_slot, int i, bool activate, bool retune, Term (&terms)[kMaxTerms]) {
   const ShipDatabase& db = model_.database();
   const double speed = state.relative.speed_mps;
   int count = 0;
@@ -162,7 +162,7 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
       Process& p = Use(point_slot, key, make);
       if (p.time_scale_s == 0) {
         p.sigma_mps = sigma, p.time_scale_s = t;
-      } else if (std::abs(sigma / p.sigma_mps - 1.0) > kAtmosphereRetune || std::abs(t / p.time_scale_s - 1.0) > kAtmosphereRetune) {
+      } else if (retune && (std::abs(sigma / p.sigma_mps - 1.0) > kAtmosphereRetune || std::abs(t / p.time_scale_s - 1.0) > kAtmosphereRetune)) {
         // Retune for the new height, keeping the state stationary (its covariance is P_1 / T).
         const double rescale = std::sqrt(p.time_scale_s / t);
         p.filter = make();
@@ -189,7 +189,7 @@ Vec3d FilterTurbulence::TargetVariance(const WakeState& state, const Vec3d& p_S,
   Vec3d out;
   Term terms[kMaxTerms];
   for (int i = 0; i < 3; ++i) {
-    const int count = GatherTerms(state, p_S, stencil, pose, 0, i, false, terms);  // activates nothing
+    const int count = GatherTerms(state, p_S, stencil, pose, 0, i, false, false, terms);  // activates nothing
     double target = 0;
     for (int t = 0; t < count; ++t) target += terms[t].weight * terms[t].variance;
     out[i] = std::max(target, 0.0);
@@ -204,7 +204,10 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
   for (std::size_t q = 0; q < p_S.size(); ++q) {
     const int point_slot = options_.identical_phases ? 0 : static_cast<int>(q);
     for (int i = 0; i < 3; ++i) {
-      const int count = GatherTerms(state, p_S[q], stencils[q], pose, point_slot, i, true, terms);
+      // With identical phases the points share the atmosphere's processes: only the first point retunes
+      // them, so points at different heights do not retune a shared process back and forth.
+      const bool retune = !options_.identical_phases || q == 0;
+      const int count = GatherTerms(state, p_S[q], stencils[q], pose, point_slot, i, true, retune, terms);
       // Independent processes add in power; negative weights are dropped and the rest rescaled to the
       // target variance (see the header).
       double target = 0, positive = 0;

@@ -35,7 +35,8 @@
 //
 // A moving point: the atmosphere's sigma and L change with height. Its filter is discretised for the
 // point's height when first used and again whenever sigma or the time scale L / U has drifted by more
-// than kAtmosphereRetune (5 %) from the values it was discretised for; the state is rescaled by
+// than kAtmosphereRetune (5 %) from the values it was discretised for (with identical phases, for the
+// first point, whose processes the others share); the state is rescaled by
 // sqrt(T_old / T_new), which keeps it stationary (the state covariance of the time-scaled filter is
 // P_1 / T), so the signal stays continuous. Discretising allocates: a step allocates only when a
 // process is first used or the atmosphere is retuned, not in steady flight.
@@ -95,9 +96,10 @@ class FilterTurbulence {
     double variance;  ///< of the process [(m/s)^2]
   };
   static constexpr int kMaxTerms = 8 * DomainAnswer::kMaxWeights + 2;
-  // The terms of component i at a point; with `activate` the processes are activated (and retuned).
+  // The terms of component i at a point; with `activate` the processes are activated, and with `retune`
+  // the atmosphere's retuned to the point's height.
   int GatherTerms(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose,
-                  int point_slot, int component, bool activate, Term (&terms)[kMaxTerms]);
+                  int point_slot, int component, bool activate, bool retune, Term (&terms)[kMaxTerms]);
   // The process of `key` for a point slot, activated (stationary start) if it is not yet.
   template <typename MakeFilter>
   Process& Use(int point_slot, std::uint32_t key, const MakeFilter& make_filter);
