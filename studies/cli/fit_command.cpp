@@ -53,6 +53,8 @@ fit::PsdTableRecord MeasuredInput(const FitOptions& o, double* speed_mps = nullp
     record.psd.push_back(fits::FluctuationPsd(series.values[c], series.sample_rate_hz(),
                                               o.free_stream_mps > 0 ? o.free_stream_mps : 1.0, segment,
                                               o.series + " (" + series.components[c] + ")"));
+    // A constant column has no fluctuation to fit.
+    fits::ValidateMeasuredPsd(record.psd.back(), o.series + " (" + series.components[c] + "), its Welch PSD");
     double mean = 0;
     for (double v : series.values[c]) mean += v;
     mean /= static_cast<double>(samples);

@@ -194,6 +194,12 @@ TEST(FitCommand, MalformedSeriesAreRefusedWithFileAndLine) {
   testing::WriteFile(dir.Sub("cols.csv"), "time,u_mps\n0,1\n");
   EXPECT_NE(RunDeckwake("fit psd --series " + dir.Sub("cols.csv") + " --out " + dir.Sub("fit.json")).output.find("'t_s'"),
             std::string::npos);
+  // A constant column: nothing to fit, said before any fit.
+  std::vector<std::string> long_uniform;
+  for (int i = 0; i < 512; ++i) long_uniform.push_back(std::to_string(i * 0.125));
+  const auto constant = RunDeckwake("fit psd --series " + series("constant.csv", long_uniform) + " --out " + dir.Sub("fit.json"));
+  EXPECT_EQ(constant.exit_code, 1);
+  EXPECT_NE(constant.output.find("positive densities"), std::string::npos) << constant.output;
   testing::WriteFile(dir.Sub("ragged.csv"), "t_s,u_mps\n0,1\n0.1,1,2\n");
   EXPECT_NE(RunDeckwake("fit psd --series " + dir.Sub("ragged.csv") + " --out " + dir.Sub("fit.json")).output.find("ragged.csv:3"),
             std::string::npos);
