@@ -93,14 +93,25 @@ DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, do
       throw std::invalid_argument("spectral filter: pole " + std::to_string(poles(i).real()) + " + " +
                                   std::to_string(poles(i).imag()) + "i is not stable (real part must be < 0)");
   const Matrix q = kWhiteNoiseDensity * b * b.transpose();
-  // Van Loan: exp([[-A, Q], [0, A^T]] dt) = [[., G12], [0, G22]]; Phi = G22^T, Qd = Phi G12.
+  // Van Loan: exp([[-A, Q], [0, A^T]] h) = [[., G12], [0, G22]]; Phi = G22^T, Qd = Phi G12. The block
+  // e^(-A h) grows like e^(|Re pole| h), so h = dt / 2^k keeps the exponent near one, and the step is
+  // doubled k times exactly: Phi(2h) = Phi(h)^2, Qd(2h) = Phi(h) Qd(h) Phi(h)^T + Qd(h).
+  const double norm = (a * time_step_s).cwiseAbs().rowwise().sum().maxCoeff();
+  const int doublings = norm > 1.0 ? static_cast<int>(std::ceil(std::log2(norm))) : 0;
+  const double h = std::ldexp(time_step_s, -doublings);
   Matrix m = Matrix::Zero(2 * n, 2 * n);
-  m.topLeftCorner(n, n) = -a * time_step_s;
-  m.topRightCorner(n, n) = q * time_step_s;
-  m.bottomRightCorner(n, n) = a.transpose() * time_step_s;
+  m.topLeftCorner(n, n) = -a * h;
+  m.topRightCorner(n, n) = q * h;
+  m.bottomRightCorner(n, n) = a.transpose() * h;
   const Matrix e = m.exp();
-  const Matrix phi = e.bottomRightCorner(n, n).transpose();
-  const Matrix qd = phi * e.topRightCorner(n, n);
+  Matrix phi = e.bottomRightCorner(n, n).transpose();
+  Matrix qd = phi * e.topRightCorner(n, n);
+  for (int k = 0; k < doublings; ++k) {
+    qd = phi * qd * phi.transpose() + qd;
+    phi = phi * phi;
+  }
+  if (!phi.allFinite() || !qd.allFinite())
+    throw std::invalid_argument("spectral filter: the discretisation is not finite (a pole too fast for the step?)");
   const Matrix p = StationaryCovariance(a, q);
   DiscreteFilter d;
   d.order = n;

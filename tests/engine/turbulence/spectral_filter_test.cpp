@@ -60,6 +60,16 @@ TEST(SpectralFilter, FirstOrderDiscretisationIsTheClosedForm) {
   EXPECT_NEAR(FirstOrder(a, b, 1.0).Psd(0.7), b * b / (a * a + std::pow(2 * kPi * 0.7, 2)), kTight);
 }
 
+TEST(SpectralFilter, AFastPoleIsDiscretisedByRepeatedDoubling) {
+  // a dt = 2000: e^(a dt) overflows a direct Van Loan exponential; the doubled steps stay exact.
+  const double a = 40000.0, b = 3.0, dt = 0.05;
+  const DiscreteFilter d = Discretise(FirstOrder(a, b, 1.0), dt);
+  EXPECT_NEAR(d.Phi[0], 0.0, kTight);
+  EXPECT_NEAR(d.noise[0] * d.noise[0] / (b * b / (4 * a)), 1.0, 1e-9);  // (1 - e^(-2 a dt)) = 1
+  const DiscreteFilter slow = Discretise(FirstOrder(3.0, b, 1.0), dt);
+  EXPECT_NEAR(slow.noise[0] * slow.noise[0], b * b * (1 - std::exp(-2 * 3.0 * dt)) / 12.0, kTight);
+}
+
 TEST(SpectralFilter, StationaryVarianceIsThePsdIntegral) {
   const ContinuousFilter f = PeakedFilter();
   // Midpoint rule on f = tan(theta) over (0, pi/2); the integrand falls like f^-2.
