@@ -428,6 +428,10 @@ PsdFit FitPsd(const MeasuredPsd& psd, PsdModelChoice choice, bool transverse) {
       ++orders_without_gain;
     }
   }
+  if (fits.empty())
+    throw InputError("PSD fit", std::to_string(positive) + " positive densities",
+                     "too few for any " + std::string(kPsdModelChoiceNames[static_cast<int>(choice)]) + " model (the smallest has " +
+                         std::to_string(shapes.front().ParameterCount()) + " parameters; a fit needs more points than parameters)");
   // Order by: passed, then converged, then BIC.
   auto rank = [](const PsdFit& f) { return f.passed ? 0 : (f.converged ? 1 : 2); };
   const auto best = std::min_element(fits.begin(), fits.end(), [&](const PsdFit& a, const PsdFit& b) {

@@ -246,6 +246,15 @@ TEST(PsdFit, ReportsPerOctaveErrors) {
   EXPECT_DOUBLE_EQ(fit.bands[5].low_hz, 2.0);
 }
 
+TEST(PsdFit, TooFewPointsForAFamilyIsAnInputError) {
+  MeasuredPsd psd;
+  psd.frequency_hz = {0.1, 0.2, 0.3, 0.4, 0.5};
+  psd.density = {1, 0.8, 0.5, 0.3, 0.2};
+  psd.degrees_of_freedom = 28;
+  EXPECT_THROW(FitPsd(psd, PsdModelChoice::kPeaks, false), InputError);  // peaks(1) has 5 parameters
+  EXPECT_NO_THROW(FitPsd(psd, PsdModelChoice::kRational, false));
+}
+
 TEST(PsdFit, RejectsMalformedData) {
   MeasuredPsd psd;
   psd.frequency_hz = {0.1, 0.2, 0.2, 0.4};
