@@ -41,6 +41,7 @@ FilterTurbulence::FilterTurbulence(const AirwakeModel& model, const WakeState& s
                        "configuration has no spectral filters: fit the database first (deckwake db fit " + db.directory + " --out DIR)");
   }
   DECKWAKE_DEMAND(!(options.correlated && options.identical_phases));
+  DECKWAKE_DEMAND_MSG(!options.correlated || options.point_count <= 16, "correlated turbulence supports at most 16 points");
   if (options.correlated)
     for (int k = 0; k < state.answer.count; ++k) {
       const Configuration& c = db.configurations[state.answer.weights[k].configuration];
@@ -116,6 +117,13 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
   };
   const double ship_share_total = VisitShipContributions(db, state, stencil, [&](double configuration_weight, const Configuration& config,
                                                                                 std::uint32_t configuration, int m, double share) {
+    // The configurations answering can change during a trial (ship yaw and roll): each is checked when used.
+    if (!config.filters)
+      throw InputError("--turbulence filters", config.name,
+                       "configuration has no spectral filters: fit the database first (deckwake db fit " + db.directory + " --out DIR)");
+    if (options_.correlated && !config.correlation)
+      throw InputError("turbulence phase correlated", config.name,
+                       "configuration has no spatial correlation model: import time histories (deckwake import) to measure one");
     const FilterTable& table = *config.filters;
     const double v_c = units::KnotsToMps(config.wind_kt);
     const CellWeights& cell = stencil.cell[m];
@@ -160,9 +168,13 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
         return turbulence::Discretise(turbulence::VonKarmanFilter(transverse), options_.time_step_s, 1.0 / t, sigma * std::sqrt(t));
       };
       Process& p = Use(point_slot, key, make);
+      // The first point to use a shared process in a step decides its retune (identical phases).
+      const bool first_user = p.checked_step != step_ + 1;
+      if (retune && first_user) p.checked_step = step_ + 1;
       if (p.time_scale_s == 0) {
         p.sigma_mps = sigma, p.time_scale_s = t;
-      } else if (retune && (std::abs(sigma / p.sigma_mps - 1.0) > kAtmosphereRetune || std::abs(t / p.time_scale_s - 1.0) > kAtmosphereRetune)) {
+      } else if (retune && first_user &&
+                 (std::abs(sigma / p.sigma_mps - 1.0) > kAtmosphereRetune || std::abs(t / p.time_scale_s - 1.0) > kAtmosphereRetune)) {
         // Retune for the new height, keeping the state stationary (its covariance is P_1 / T).
         const double rescale = std::sqrt(p.time_scale_s / t);
         p.filter = make();
@@ -204,10 +216,9 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
   for (std::size_t q = 0; q < p_S.size(); ++q) {
     const int point_slot = options_.identical_phases ? 0 : static_cast<int>(q);
     for (int i = 0; i < 3; ++i) {
-      // With identical phases the points share the atmosphere's processes: only the first point retunes
-      // them, so points at different heights do not retune a shared process back and forth.
-      const bool retune = !options_.identical_phases || q == 0;
-      const int count = GatherTerms(state, p_S[q], stencils[q], pose, point_slot, i, true, retune, terms);
+      // With identical phases the points share the atmosphere's processes: only the first point using one
+      // in a step retunes it, so points at different heights do not retune it back and forth.
+      const int count = GatherTerms(state, p_S[q], stencils[q], pose, point_slot, i, true, true, terms);
       // Independent processes add in power; negative weights are dropped and the rest rescaled to the
       // target variance (see the header).
       double target = 0, positive = 0;

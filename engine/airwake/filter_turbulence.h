@@ -35,8 +35,8 @@
 //
 // A moving point: the atmosphere's sigma and L change with height. Its filter is discretised for the
 // point's height when first used and again whenever sigma or the time scale L / U has drifted by more
-// than kAtmosphereRetune (5 %) from the values it was discretised for (with identical phases, for the
-// first point, whose processes the others share); the state is rescaled by
+// than kAtmosphereRetune (5 %) from the values it was discretised for (a process shared by several
+// points, with identical phases, follows the first point that uses it in a step); the state is rescaled by
 // sqrt(T_old / T_new), which keeps it stationary (the state covariance of the time-scaled filter is
 // P_1 / T), so the signal stays continuous. Discretising allocates: a step allocates only when a
 // process is first used or the atmosphere is retuned, not in steady flight.
@@ -88,6 +88,7 @@ class FilterTurbulence {
     std::uint32_t slot = 0;
     double output = 0;    ///< this step's value
     double sigma_mps = 0, time_scale_s = 0;  ///< atmosphere processes: what the filter was discretised for
+    std::uint32_t checked_step = 0;          ///< step (+1) at which its retune was last decided
   };
   // One weighted process (or, for TargetVariance, one weighted variance) of a point's component.
   struct Term {
