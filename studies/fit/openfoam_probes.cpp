@@ -113,11 +113,21 @@ ProbeRecords ReadOpenFoamProbes(const std::string& case_directory, const std::st
         r.position_S_m.push_back(axes.PositionToS(f.positions[p]));
       }
       r.velocity_mps.resize(f.positions.size());
-    } else if (f.positions.size() != r.position_S_m.size()) {
-      throw InputError(f.path, std::to_string(f.positions.size()) + " probes", "every restart folder must list the same probes as " + files.front().path);
+    } else {
+      bool same = f.positions.size() == r.position_S_m.size();
+      for (std::size_t p = 0; same && p < f.positions.size(); ++p) same = axes.PositionToS(f.positions[p]) == r.position_S_m[p];
+      if (!same) throw InputError(f.path, std::to_string(f.positions.size()) + " probes", "every restart folder must list the same probes as " + files.front().path);
     }
+    // A restart re-writes from its start: the earlier run's rows from that time on are dropped.
+    if (!f.times.empty())
+      while (!time.empty() && time.back() >= f.times.front()) {
+        time.pop_back();
+        where_of_row.pop_back();
+        for (auto& v : r.velocity_mps)
+          for (auto& c : v) c.pop_back();
+      }
     for (std::size_t k = 0; k < f.times.size(); ++k) {
-      if (!time.empty() && f.times[k] <= time.back()) continue;  // an overlap re-written by a restart
+      if (!time.empty() && f.times[k] <= time.back()) continue;
       time.push_back(f.times[k]);
       where_of_row.push_back(f.path + ":" + std::to_string(f.lines[k]));
       for (std::size_t p = 0; p < r.position_S_m.size(); ++p) {
