@@ -45,7 +45,8 @@ CorrelationTable LoadCorrelationTable(const io::JsonObject& block, const std::st
     if (index[p.axis] + 1 >= static_cast<long>(grid.size(p.axis)))
       throw InputError(csv.Where(r, 3), FormatNumber(axis), "the node has no neighbour on the + side of this axis");
     p.separation_m = csv.At(r, 4);
-    if (!(p.separation_m > 0)) throw InputError(csv.Where(r, 4), FormatNumber(p.separation_m), "must be > 0");
+    if (!(p.separation_m > 0) || !std::isfinite(p.separation_m))
+      throw InputError(csv.Where(r, 4), FormatNumber(p.separation_m), "must be a finite distance > 0");
     for (int c = 0; c < 3; ++c) {
       p.rho[c] = csv.At(r, 5 + static_cast<std::size_t>(c));
       if (!(std::abs(p.rho[c]) <= 1)) throw InputError(csv.Where(r, 5 + static_cast<std::size_t>(c)), FormatNumber(p.rho[c]), "a correlation coefficient lies in [-1, 1]");
@@ -67,10 +68,10 @@ std::string CorrelationCsv(const RectilinearGrid& grid, const CorrelationTable& 
   out += '\n';
   for (const CorrelationPair& p : t.pairs) {
     const Vec3d x = grid.NodePosition(p.node);
-    for (int a = 0; a < 3; ++a) io::AppendNumber(out, "%.6g", x[a]), out += ',';
+    for (int a = 0; a < 3; ++a) io::AppendNumber(out, "%.10g", x[a]), out += ',';
     io::AppendNumber(out, "%.0f", p.axis);
     out += ',';
-    io::AppendNumber(out, "%.6g", p.separation_m);
+    io::AppendNumber(out, "%.10g", p.separation_m);
     for (int c = 0; c < 3; ++c) out += ',', io::AppendNumber(out, "%.6f", p.rho[c]);
     out += '\n';
   }

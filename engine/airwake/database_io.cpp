@@ -170,31 +170,6 @@ void RequireUnits(const io::JsonObject& units) {
 // are, the wake would jump where the relative wind crosses 0 or 180 deg, because the mirrored copy
 // answers on one side. Their ship effect and PSDs are therefore replaced, at load, by the mean of
 // the table and its mirror image (x, -y, z; v -> -v), interpolated where the grid is not symmetric.
-void SymmetriseSelfMirrorConfigurations(ShipDatabase& db) {
-  const double tol = db.validity.angle_tolerance_deg;
-  const Vec3d lo = db.grid.lower_corner(), hi = db.grid.upper_corner();
-  for (Configuration& c : db.configurations) {
-    const double beta = std::abs(WrapDegrees180(c.beta_deg));
-    if (std::abs(c.phi_deg) > tol || (beta > tol && std::abs(beta - 180.0) > tol)) continue;
-    const std::vector<Vec3d> effect = c.ship_effect_S;
-    const std::vector<double> density = c.psd.density;
-    const std::size_t nf = c.psd.frequency_count();
-    for (std::size_t node = 0; node < effect.size(); ++node) {
-      Vec3d q = db.grid.NodePosition(node);
-      q.y = std::clamp(-q.y, lo.y, hi.y);
-      const CellWeights cw = db.grid.Weights(q);
-      Vec3d mirrored = cw.Interpolate([&](std::size_t n) { return effect[n]; });
-      mirrored.y = -mirrored.y;
-      c.ship_effect_S[node] = 0.5 * (effect[node] + mirrored);
-      for (std::size_t row = 0; row < 3; ++row)
-        for (std::size_t f = 0; f < nf; ++f) {
-          const double m = cw.Interpolate([&](std::size_t n) { return density[(n * 3 + row) * nf + f]; });
-          c.psd.density[(node * 3 + row) * nf + f] = 0.5 * (density[(node * 3 + row) * nf + f] + m);
-        }
-    }
-  }
-}
-
 // The ship's own fields, shared by ship.json and a ship description file (LoadShipDescription).
 void ParseGeometry(const io::JsonObject& g, ShipGeometry& geometry) {
   g.RejectUnknownKeys({"length_m", "beam_m", "hangar_height_m", "hangar_width_m", "deck_length_m", "deck_height_m",
@@ -361,6 +336,31 @@ ShipDatabase LoadShipDatabase(const std::string& directory) {
 
 namespace deckwake::airwake {
 
+void SymmetriseSelfMirrorConfigurations(ShipDatabase& db) {
+  const double tol = db.validity.angle_tolerance_deg;
+  const Vec3d lo = db.grid.lower_corner(), hi = db.grid.upper_corner();
+  for (Configuration& c : db.configurations) {
+    const double beta = std::abs(WrapDegrees180(c.beta_deg));
+    if (std::abs(c.phi_deg) > tol || (beta > tol && std::abs(beta - 180.0) > tol)) continue;
+    const std::vector<Vec3d> effect = c.ship_effect_S;
+    const std::vector<double> density = c.psd.density;
+    const std::size_t nf = c.psd.frequency_count();
+    for (std::size_t node = 0; node < effect.size(); ++node) {
+      Vec3d q = db.grid.NodePosition(node);
+      q.y = std::clamp(-q.y, lo.y, hi.y);
+      const CellWeights cw = db.grid.Weights(q);
+      Vec3d mirrored = cw.Interpolate([&](std::size_t n) { return effect[n]; });
+      mirrored.y = -mirrored.y;
+      c.ship_effect_S[node] = 0.5 * (effect[node] + mirrored);
+      for (std::size_t row = 0; row < 3; ++row)
+        for (std::size_t f = 0; f < nf; ++f) {
+          const double m = cw.Interpolate([&](std::size_t n) { return density[(n * 3 + row) * nf + f]; });
+          c.psd.density[(node * 3 + row) * nf + f] = 0.5 * (density[(node * 3 + row) * nf + f] + m);
+        }
+    }
+  }
+}
+
 ShipDatabase LoadShipDescription(const std::string& path) {
   const nlohmann::json root_json = io::ReadJsonFile(path);
   const io::JsonObject root(root_json, path);
@@ -414,13 +414,15 @@ DataGridWalk WalkInDataAxes(const ShipDatabase& db) {
   return walk;
 }
 
+// Node coordinates with 10 significant digits: well inside the loader's 1e-6 m match for any grid
+// (imported ones included), and the same text as fewer digits for short values.
 void AppendCoordinates(std::string& out, const ShipDatabase& db, std::size_t s_node) {
   const Vec3d p = db.data_axes.PositionFromS(db.grid.NodePosition(s_node));
-  AppendNumber(out, "%.6g", p.x);
+  AppendNumber(out, "%.10g", p.x);
   out += ',';
-  AppendNumber(out, "%.6g", p.y);
+  AppendNumber(out, "%.10g", p.y);
   out += ',';
-  AppendNumber(out, "%.6g", p.z);
+  AppendNumber(out, "%.10g", p.z);
 }
 
 }  // namespace
@@ -579,6 +581,15 @@ void WriteFittedDatabase(const ShipDatabase& db, const std::vector<FittedConfigu
   WriteDatabaseCopy(db, db.directory, db.configurations.size(), fits, directory);
 }
 
+namespace {
+// A file a database names must lie inside its folder: relative, and no ".." once normalised.
+void RequireInsideFolder(const std::string& file, const std::string& where) {
+  const fs::path p = fs::path(file).lexically_normal();
+  if (file.empty() || p.is_absolute() || (!p.empty() && *p.begin() == ".."))
+    throw InputError(where, file, "must be a path inside the database folder (relative, without ..)");
+}
+}  // namespace
+
 void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std::size_t first_new_configuration,
                        const std::vector<std::optional<FittedConfiguration>>& fits, const std::string& directory) {
   DECKWAKE_DEMAND(fits.size() == db.configurations.size() && first_new_configuration <= db.configurations.size());
@@ -600,6 +611,15 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
     j = ShipJson(db);
     j["configurations"] = nlohmann::ordered_json::array();
   }
+  for (const std::string& file : named) RequireInsideFolder(file, (source / "ship.json").string());
+  for (std::size_t c = first_new_configuration; c < db.configurations.size(); ++c) {
+    const Configuration& config = db.configurations[c];
+    RequireInsideFolder(config.mean_csv, "configuration " + config.name);
+    RequireInsideFolder(config.psd_csv, "configuration " + config.name);
+    if (config.correlation) RequireInsideFolder(config.correlation->csv, "configuration " + config.name);
+  }
+  for (std::size_t c = 0; c < db.configurations.size(); ++c)
+    if (fits[c]) RequireInsideFolder("fits_" + db.configurations[c].name + ".json", "configuration " + db.configurations[c].name);
   WriteDatabaseFolder(directory, [&](const fs::path& staging) {
     for (const std::string& file : named) {
       const fs::path to = staging / file;

@@ -20,6 +20,12 @@ inline constexpr const char* kDatabaseFormatName = "deckwake-ship-database";
 /// Loads and validates the database in `directory`. @throws InputError.
 ShipDatabase LoadShipDatabase(const std::string& directory);
 
+/// Mirror-symmetric databases: the unbanked configurations at beta 0 and 180 (their own mirror images)
+/// get the mean of their ship effect and PSDs and their mirror image's (docs/ship_database_format.md
+/// sec. 3.7), as the loader applies it. Public so that fits made before a database is written see the
+/// tables as they will be loaded.
+void SymmetriseSelfMirrorConfigurations(ShipDatabase& db);
+
 inline constexpr const char* kShipDescriptionFormatName = "deckwake-ship-description";
 
 /// A ship description for the importers (docs/psd_identification.md sec. 8): the ship fields of

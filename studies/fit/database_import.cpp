@@ -175,6 +175,10 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
 
   airwake::Configuration c;
   c.name = o.name.empty() ? DefaultName(o) : o.name;
+  // The name becomes file names: letters, digits and _ . + - only, and not a path.
+  if (c.name.empty() || c.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.+-") != std::string::npos ||
+      c.name.find("..") != std::string::npos)
+    throw InputError("--name", c.name, "must be letters, digits and _ . + - only (it names the configuration's files)");
   for (const airwake::Configuration& existing : db.configurations)
     if (existing.name == c.name) throw InputError("--name", c.name, "is already a configuration of the --from database");
   c.wind_kt = o.wind_kt;
@@ -210,8 +214,12 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
   db.configurations.push_back(c);
 
   // The new configuration's filters, fitted against its own tables.
+  // Fitted against the tables as the loader will see them: symmetrised when the configuration is its own
+  // mirror image in a mirror-symmetric database (docs/ship_database_format.md sec. 3.7).
   airwake::ShipDatabase alone = db;
   alone.configurations = {c};
+  alone.configurations[0].ship_effect_S = c.mean_ratio_S;  // any field of the right size: only the PSDs are used
+  if (alone.validity.mirror_symmetric) airwake::SymmetriseSelfMirrorConfigurations(alone);
   std::vector<airwake::FittedConfiguration> fitted = FitDatabase(alone, {out.degrees_of_freedom, o.group_tolerance_db});
   out.fits.assign(db.configurations.size(), std::nullopt);
   out.fits.back() = std::move(fitted.front());

@@ -191,8 +191,10 @@ TEST_F(DatabaseImport, TheImportedDatabaseLoadsAndFromAddsAConfigurationToACopy)
   EXPECT_EQ(copy.configurations.back().name, "v40_b0");
   EXPECT_EQ(testing::ReadFile(dir.Sub("db/ship.json")), before);
   EXPECT_EQ(testing::ReadFile(dir.Sub("copy/psd_v50_b0.csv")), testing::ReadFile(dir.Sub("db/psd_v50_b0.csv")));
-  // The same name again is refused.
+  // The same name again is refused, and so is a name that is a path.
   o.name = "v50_b0";
+  EXPECT_THROW(ImportProbeRecords(rt.records, o), InputError);
+  o.name = "x/../../db/ship";
   EXPECT_THROW(ImportProbeRecords(rt.records, o), InputError);
 }
 
