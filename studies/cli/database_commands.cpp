@@ -99,7 +99,7 @@ void PrintInfo(const airwake::ShipDatabase& db) {
 }  // namespace
 
 void AddDatabaseCommands(CLI::App& app, RunStep& run) {
-  CLI::App* db = app.add_subcommand("db", "Ship air-wake databases: generate, describe, validate");
+  CLI::App* db = app.add_subcommand("db", "Ship air-wake databases: generate, describe, validate, fit spectral filters");
   db->require_subcommand(1);
 
   CLI::App* synth = db->add_subcommand("synth", "Write the synthetic La Fayette-class frigate database (SYNTHETIC data)");
