@@ -19,16 +19,6 @@ constexpr std::uint32_t kExtraKeys = kAtmosphereForms + kCorrectionKeys;  ///< k
 constexpr std::uint32_t kStationarySlotBit = 0x80000000u;
 constexpr const char* kComponentNames[3] = {"u", "v", "w"};
 
-double ProcessVariance(const turbulence::DiscreteFilter& d) {
-  double v = 0;
-  for (int k = 0; k < d.order; ++k) {
-    double cf = 0;
-    for (int i = 0; i < d.order; ++i) cf += d.C[i] * d.stationary[i * turbulence::kMaxFilterOrder + k];
-    v += cf * cf;
-  }
-  return v;
-}
-
 }  // namespace
 
 FilterTurbulence::FilterTurbulence(const AirwakeModel& model, const WakeState& state, const Options& options)
@@ -82,12 +72,11 @@ FilterTurbulence::Process& FilterTurbulence::Use(int point_slot, std::uint32_t k
     Process p;
     p.filter = make_filter();
     p.slot = (static_cast<std::uint32_t>(point_slot) << 20) | key;
-    p.variance = ProcessVariance(p.filter);
+    p.variance = turbulence::OutputVariance(p.filter);
     double z[turbulence::kMaxFilterOrder];
     turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot | kStationarySlotBit, step_, p.filter.order, z);
-    for (int i = 0; i < p.filter.order; ++i)
-      for (int j = 0; j < p.filter.order; ++j) p.state[i] += p.filter.stationary[i * turbulence::kMaxFilterOrder + j] * z[j];
-    for (int i = 0; i < p.filter.order; ++i) p.output += p.filter.C[i] * p.state[i];
+    turbulence::StationaryState(p.filter, z, p.state);
+    p.output = turbulence::FilterOutput(p.filter, p.state);
     index = static_cast<int>(processes_.size());
     processes_.push_back(p);
     if (options_.correlated && key < wake_keys_ && !key_active_[key]) {
@@ -178,12 +167,9 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
         // Retune for the new height, keeping the state stationary (its covariance is P_1 / T).
         const double rescale = std::sqrt(p.time_scale_s / t);
         p.filter = make();
-        p.variance = ProcessVariance(p.filter);
-        p.output = 0;
-        for (int j = 0; j < p.filter.order; ++j) {
-          p.state[j] *= rescale;
-          p.output += p.filter.C[j] * p.state[j];
-        }
+        p.variance = turbulence::OutputVariance(p.filter);
+        for (int j = 0; j < p.filter.order; ++j) p.state[j] *= rescale;
+        p.output = turbulence::FilterOutput(p.filter, p.state);
         p.sigma_mps = sigma, p.time_scale_s = t;
       }
       add(key, static_cast<int>(&p - processes_.data()), atmosphere_share * split, p.variance);
@@ -255,10 +241,8 @@ void FilterTurbulence::Step(const WakeState& state, std::span<const Vec3d> p_S, 
   for (Process& p : processes_) {
     if (options_.correlated && (p.slot & 0xFFFFFu) < wake_keys_) continue;  // advanced above
     turbulence::FilterNormals(options_.seed, options_.trial_id, p.slot, step_, p.filter.order, z);
-    turbulence::StepFilter(p.filter, p.state, z);  // returns the old output; the new one is C x
-    double y = 0;
-    for (int k = 0; k < p.filter.order; ++k) y += p.filter.C[k] * p.state[k];
-    p.output = y;
+    turbulence::StepFilter(p.filter, p.state, z);  // returns the old output; keep the new one
+    p.output = turbulence::FilterOutput(p.filter, p.state);
   }
 }
 
@@ -291,9 +275,7 @@ void FilterTurbulence::AdvanceCorrelated(std::uint32_t key) {
     for (int j = 0; j < p.filter.order; ++j)
       for (int b = 0; b <= a; ++b) xi[j] += l[a][b] * z[b][j];
     turbulence::StepFilter(p.filter, p.state, xi);
-    double y = 0;
-    for (int k = 0; k < p.filter.order; ++k) y += p.filter.C[k] * p.state[k];
-    p.output = y;
+    p.output = turbulence::FilterOutput(p.filter, p.state);
   }
 }
 

@@ -143,6 +143,15 @@ std::vector<double> Autocovariance(const DiscreteFilter& d, int lags) {
   return r;
 }
 
+double OutputVariance(const DiscreteFilter& filter) { return Autocovariance(filter, 1).front(); }
+
+void StationaryState(const DiscreteFilter& filter, const double* normals, double* state) {
+  for (int i = 0; i < filter.order; ++i) {
+    state[i] = 0.0;
+    for (int j = 0; j < filter.order; ++j) state[i] += filter.stationary[i * kMaxFilterOrder + j] * normals[j];
+  }
+}
+
 void FilterNormals(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t slot, std::uint32_t draw, int count,
                    double* out) {
   for (int i = 0, block = 0; i < count; i += 2, ++block) {
@@ -160,11 +169,7 @@ std::size_t FilterSynthesizer::AddChannel(std::uint32_t slot, const DiscreteFilt
   state_.resize(state_.size() + kMaxFilterOrder, 0.0);
   double z[kMaxFilterOrder];
   FilterNormals(seed_, trial_, slot, 0, filter.order, z);
-  double* x = state_.data() + (slots_.size() - 1) * kMaxFilterOrder;
-  for (int i = 0; i < filter.order; ++i) {
-    x[i] = 0.0;
-    for (int j = 0; j < filter.order; ++j) x[i] += filter.stationary[i * kMaxFilterOrder + j] * z[j];
-  }
+  StationaryState(filter, z, state_.data() + (slots_.size() - 1) * kMaxFilterOrder);
   return slots_.size() - 1;
 }
 

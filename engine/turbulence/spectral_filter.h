@@ -63,13 +63,25 @@ DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, do
 /// the variance): what Bartlett's formula and exact expected spectra need.
 std::vector<double> Autocovariance(const DiscreteFilter& filter, int lags);
 
+/// The output's variance C P C^T (R(0) of Autocovariance).
+double OutputVariance(const DiscreteFilter& filter);
+
+/// A state drawn from the stationary distribution: x = F z for `order` standard normals z.
+void StationaryState(const DiscreteFilter& filter, const double* normals, double* state);
+
+/// The output y = C x of a state. Templated like the model (DESIGN.md) so the batch kernels run it.
+template <typename T>
+T FilterOutput(const DiscreteFilter& f, const T* state) {
+  T y = T(0);
+  for (int i = 0; i < f.order; ++i) y += f.C[i] * state[i];
+  return y;
+}
+
 /// One step: returns y_k = C x_k and advances x by Phi x + G xi (xi: order standard normals).
-/// Templated like the model (DESIGN.md) so the batch kernels run the same code.
 template <typename T>
 T StepFilter(const DiscreteFilter& f, T* state, const T* normals) {
   const int n = f.order;
-  T y = T(0);
-  for (int i = 0; i < n; ++i) y += f.C[i] * state[i];
+  const T y = FilterOutput(f, state);
   T next[kMaxFilterOrder];
   for (int i = 0; i < n; ++i) {
     T sum = T(0);

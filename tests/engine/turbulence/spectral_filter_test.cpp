@@ -37,17 +37,6 @@ ContinuousFilter PeakedFilter() {
   return fits::RealiseRationalFilter(shape, {std::log(0.02), std::log(0.8), std::log(0.3), std::log(0.3), std::log(1.5), 0.0});
 }
 
-double Variance(const DiscreteFilter& d) {
-  // C F F^T C^T.
-  double v = 0;
-  for (int k = 0; k < d.order; ++k) {
-    double cf = 0;
-    for (int i = 0; i < d.order; ++i) cf += d.C[i] * d.stationary[i * kMaxFilterOrder + k];
-    v += cf * cf;
-  }
-  return v;
-}
-
 TEST(SpectralFilter, FirstOrderDiscretisationIsTheClosedForm) {
   // dx = -a x dt + b w, w of two-sided density 1/2: Phi = e^(-a dt), Qd = b^2 (1 - e^(-2 a dt)) / (4 a),
   // P = b^2 / (4 a).
@@ -80,11 +69,11 @@ TEST(SpectralFilter, StationaryVarianceIsThePsdIntegral) {
     integral += f.Psd(std::tan(theta)) / (std::cos(theta) * std::cos(theta)) * (kPi / 2) / n;
   }
   const DiscreteFilter d = Discretise(f, 0.02);
-  EXPECT_NEAR(Variance(d) / integral, 1.0, 1e-6);
+  EXPECT_NEAR(OutputVariance(d) / integral, 1.0, 1e-6);
   // Compressing time by kappa turns the PSD into |H(f / kappa)|^2, whose integral is kappa times as
   // large; the output scale multiplies it by scale^2. (With kappa = V / V_c and scale^2 = V V_c this is
   // V^2 times the normalised variance, as Strouhal similarity requires.)
-  EXPECT_NEAR(Variance(Discretise(f, 0.02, 2.5, 3.0)) / (2.5 * 9.0 * integral), 1.0, 1e-6);
+  EXPECT_NEAR(OutputVariance(Discretise(f, 0.02, 2.5, 3.0)) / (2.5 * 9.0 * integral), 1.0, 1e-6);
 }
 
 TEST(SpectralFilter, AutocovarianceIsTheFirstOrderClosedForm) {
