@@ -57,14 +57,7 @@ std::array<long, 3> GridMapping::Locate(const std::array<double, 3>& coordinates
 
 std::string DescribeNode(const RectilinearGrid& grid, const frames::DataAxes& axes, std::size_t node) {
   const Vec3d p = axes.PositionFromS(grid.NodePosition(node));
-  std::string text = "(";  // appended piece by piece (GCC 12 warns falsely on "(" + std::string&&)
-  text += FormatNumber(p.x);
-  text += ", ";
-  text += FormatNumber(p.y);
-  text += ", ";
-  text += FormatNumber(p.z);
-  text += ")";
-  return text;
+  return FormatPoint(p.x, p.y, p.z);
 }
 
 }  // namespace deckwake::airwake

@@ -11,4 +11,17 @@ inline std::string FormatNumber(double value) {
   return buffer;
 }
 
+/// "(x, y, z)" with FormatNumber's digits. Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on
+/// "(" + std::string&&.
+inline std::string FormatPoint(double x, double y, double z) {
+  std::string text = "(";
+  text += FormatNumber(x);
+  text += ", ";
+  text += FormatNumber(y);
+  text += ", ";
+  text += FormatNumber(z);
+  text += ")";
+  return text;
+}
+
 }  // namespace deckwake

@@ -27,18 +27,6 @@ std::vector<double> DistinctSorted(std::vector<double> v) {
   return out;
 }
 
-// "(x, y, z)", appended piece by piece (GCC 12 warns falsely on "(" + std::string&&).
-std::string Point(double x, double y, double z) {
-  std::string text = "(";
-  text += FormatNumber(x);
-  text += ", ";
-  text += FormatNumber(y);
-  text += ", ";
-  text += FormatNumber(z);
-  text += ")";
-  return text;
-}
-
 long IndexOn(const std::vector<double>& axis, double value) {
   const auto it = std::lower_bound(axis.begin(), axis.end(), value - kGridTolerance_m);
   return it != axis.end() && std::abs(*it - value) <= kGridTolerance_m ? it - axis.begin() : -1;
@@ -147,7 +135,7 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
   for (std::size_t p = 0; p < r.position_S_m.size(); ++p) {
     const std::size_t node = grid.NodeIndex(IndexOn(axes[0], coords[0][p]), IndexOn(axes[1], coords[1][p]), IndexOn(axes[2], coords[2][p]));
     if (probe_of_node[node] >= 0)
-      throw InputError(r.source + ": probe " + std::to_string(r.probe[p]), Point(coords[0][p], coords[1][p], coords[2][p]),
+      throw InputError(r.source + ": probe " + std::to_string(r.probe[p]), FormatPoint(coords[0][p], coords[1][p], coords[2][p]),
                        "is at the node of probe " + std::to_string(r.probe[probe_of_node[node]]) + " (one probe per grid node)");
     probe_of_node[node] = static_cast<long>(p);
   }
@@ -157,7 +145,7 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
     if (probe_of_node[n] < 0 && missing_count++ < 5) {
       const Vec3d p = grid.NodePosition(n);
       if (!missing.empty()) missing += ", ";
-      missing += Point(p.x, p.y, p.z);
+      missing += FormatPoint(p.x, p.y, p.z);
     }
   if (missing_count > 0)
     throw InputError(r.source + ": probes", std::to_string(missing_count) + " grid node(s) without a probe",
