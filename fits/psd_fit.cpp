@@ -10,6 +10,7 @@
 #include "engine/core/demand.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
+#include "engine/core/interpolation.h"
 #include "fits/chi_square.h"
 
 namespace deckwake::fits {
@@ -69,17 +70,12 @@ struct DataSummary {
   double level_min = 0, level_max = 0;  ///< smallest positive and largest density
 };
 
-double Trapezoid(const std::vector<double>& f, const std::vector<double>& s) {
-  double sum = 0;
-  for (std::size_t k = 1; k < f.size(); ++k) sum += 0.5 * (s[k] + s[k - 1]) * (f[k] - f[k - 1]);
-  return sum;
-}
 
 DataSummary Summarise(const MeasuredPsd& psd) {
   DataSummary d;
   d.f_low = psd.frequency_hz.front();
   d.f_high = psd.frequency_hz.back();
-  d.variance = Trapezoid(psd.frequency_hz, psd.density);
+  d.variance = TrapezoidIntegral(psd.frequency_hz, psd.density);
   int n = 0;
   double best = -1;
   d.level_min = std::numeric_limits<double>::infinity();
@@ -110,8 +106,7 @@ double BestLogLevelOffset(const MeasuredPsd& psd, const PsdModelShape& shape, co
 
 // Starting layouts: the interleaved log-spaced poles and zeros (or peaks), and the same with the first
 // resonant section (or peak) on the peak of f S(f).
-std::vector<std::vector<double>> StartingPoints(const MeasuredPsd& psd, const PsdModelShape& shape, double bias) {
-  const DataSummary d = Summarise(psd);
+std::vector<std::vector<double>> StartingPoints(const MeasuredPsd& psd, const DataSummary& d, const PsdModelShape& shape, double bias) {
   std::vector<std::vector<double>> starts;
   switch (shape.family) {
     case PsdFamily::kVonKarman: {
@@ -184,9 +179,8 @@ ceres::CostFunction* NewLogPsdCost(const PsdModelShape& shape, double f_hz, doub
   return cost;
 }
 
-Solution Solve(const MeasuredPsd& psd, const PsdModelShape& shape, std::vector<double> start, double bias,
+Solution Solve(const MeasuredPsd& psd, const DataSummary& d, const PsdModelShape& shape, std::vector<double> start, double bias,
                double loss_corner) {
-  const DataSummary d = Summarise(psd);
   const std::vector<ParameterKind> kinds = ParameterKinds(shape);
   ceres::Problem problem;
   double* block = start.data();
@@ -363,8 +357,8 @@ void EvaluateFitQuality(const MeasuredPsd& psd, PsdFit& fit) {
   fit.within_2db_fraction = static_cast<double>(within) / static_cast<double>(n);
   fit.within_2db_floor = Within2dbFloor(psd.degrees_of_freedom, n);
   fit.rms_db = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(positive, 1)));
-  const double data_variance = Trapezoid(psd.frequency_hz, psd.density);
-  fit.variance_ratio = data_variance > 0 ? Trapezoid(psd.frequency_hz, model) / data_variance : 0.0;
+  const double data_variance = TrapezoidIntegral(psd.frequency_hz, psd.density);
+  fit.variance_ratio = data_variance > 0 ? TrapezoidIntegral(psd.frequency_hz, model) / data_variance : 0.0;
   if (!std::isfinite(fit.variance_ratio)) fit.variance_ratio = 0.0;
 
   fit.failure.clear();
@@ -383,8 +377,9 @@ PsdFit FitPsdShape(const MeasuredPsd& psd, const PsdModelShape& shape) {
   const double bias = Digamma(0.5 * nu) - std::log(0.5 * nu);
   const double loss_corner = 2.0 * std::sqrt(Trigamma(0.5 * nu));
   Solution best;
-  for (std::vector<double>& start : StartingPoints(psd, shape, bias)) {
-    Solution s = Solve(psd, shape, std::move(start), bias, loss_corner);
+  const DataSummary d = Summarise(psd);
+  for (std::vector<double>& start : StartingPoints(psd, d, shape, bias)) {
+    Solution s = Solve(psd, d, shape, std::move(start), bias, loss_corner);
     // A converged solution beats any that did not; then the lower cost wins.
     if ((s.converged && !best.converged) || (s.converged == best.converged && s.cost < best.cost)) best = std::move(s);
   }

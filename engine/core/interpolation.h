@@ -29,6 +29,13 @@ inline double InterpolateOnAxis(const std::vector<double>& axis, const double* y
 }
 
 /// C1 blend from 0 to 1 over s in [0, 1] (3 s^2 - 2 s^3), clamped outside: no jump and no kink.
+/// Trapezoid-rule integral of y over the increasing abscissae x (same sizes; 0 for fewer than two).
+inline double TrapezoidIntegral(const std::vector<double>& x, const std::vector<double>& y) {
+  double sum = 0;
+  for (std::size_t k = 1; k < x.size(); ++k) sum += 0.5 * (y[k] + y[k - 1]) * (x[k] - x[k - 1]);
+  return sum;
+}
+
 inline double SmoothStep(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * (3.0 - 2.0 * s);

@@ -9,6 +9,7 @@
 #include "engine/airwake/database_io.h"
 #include "engine/core/choice.h"
 #include "engine/core/input_error.h"
+#include "engine/core/interpolation.h"
 #include "engine/core/units.h"
 #include "reports/csv_writer.h"
 #include "studies/cli/commands.h"
@@ -109,11 +110,8 @@ int RunWake(const WakeOptions& o) {
               airwake::DomainName(history.samples.front().domain));
   std::printf("  mean velocity    u %8.3f  v %8.3f  w %8.3f m/s  (S axes: u < 0 blows aft, w > 0 is downwash)\n",
               mean_sum[0] / n, mean_sum[1] / n, mean_sum[2] / n);
-  double target[3] = {0, 0, 0};
-  for (std::size_t k = 1; k < history.psd_frequency_hz.size(); ++k)
-    for (int i = 0; i < 3; ++i)
-      target[i] += 0.5 * (history.psd_S[i][k] + history.psd_S[i][k - 1]) *
-                   (history.psd_frequency_hz[k] - history.psd_frequency_hz[k - 1]);
+  double target[3];
+  for (int i = 0; i < 3; ++i) target[i] = TrapezoidIntegral(history.psd_frequency_hz, history.psd_S[i]);
   std::printf("  turbulence std   u %8.3f  v %8.3f  w %8.3f m/s  (record)\n", std::sqrt(sum2[0] / n - sum[0] * sum[0] / (n * n)),
               std::sqrt(sum2[1] / n - sum[1] * sum[1] / (n * n)), std::sqrt(sum2[2] / n - sum[2] * sum[2] / (n * n)));
   std::printf("  target PSD std   u %8.3f  v %8.3f  w %8.3f m/s  (integral over %.3g..%.3g Hz)\n", std::sqrt(target[0]),

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "engine/airwake/grid_mapping.h"
+#include "engine/core/interpolation.h"
 #include "fits/psd_fit.h"
 #include "fits/spectral_filter_realization.h"
 
@@ -23,9 +24,12 @@ struct Shape {
 
 Shape ShapeOf(const fits::PsdFit& fit, const std::vector<double>& frequency_hz) {
   Shape s;
-  for (double f : frequency_hz) s.log_psd.push_back(fits::LogPsd(fit.shape, fit.parameters.data(), f));
-  for (std::size_t k = 1; k < frequency_hz.size(); ++k)
-    s.variance += 0.5 * (std::exp(s.log_psd[k]) + std::exp(s.log_psd[k - 1])) * (frequency_hz[k] - frequency_hz[k - 1]);
+  std::vector<double> psd;
+  for (double f : frequency_hz) {
+    s.log_psd.push_back(fits::LogPsd(fit.shape, fit.parameters.data(), f));
+    psd.push_back(std::exp(s.log_psd.back()));
+  }
+  s.variance = TrapezoidIntegral(frequency_hz, psd);
   return s;
 }
 
@@ -68,19 +72,18 @@ std::vector<airwake::FittedConfiguration> FitDatabase(const airwake::ShipDatabas
     base.degrees_of_freedom = options.degrees_of_freedom;
     for (std::size_t k : rows) base.frequency_hz.push_back(config.psd.frequency_hz[k]);
 
-    std::vector<fits::PsdFit> fitted(nodes * 3);
+    // Every node's table, checked before any fit (a bad one is named before the long part starts).
+    std::vector<fits::MeasuredPsd> measured(nodes * 3, base);
     for (std::size_t n = 0; n < nodes; ++n)
       for (int i = 0; i < 3; ++i) {
-        fits::MeasuredPsd psd = base;
+        fits::MeasuredPsd& psd = measured[n * 3 + static_cast<std::size_t>(i)];
         for (std::size_t k : rows) psd.density.push_back(config.psd.Row(n, i)[k]);
         fits::ValidateMeasuredPsd(psd, config.psd_csv + ": node " + airwake::DescribeNode(db.grid, db.data_axes, n) + " " +
                                            kComponentNames[i] + " (S axes)");
       }
-    tbb::parallel_for(std::size_t{0}, nodes * 3, [&](std::size_t k) {
-      fits::MeasuredPsd psd = base;
-      for (std::size_t r : rows) psd.density.push_back(config.psd.Row(k / 3, static_cast<int>(k % 3))[r]);
-      fitted[k] = fits::FitPsd(psd, fits::PsdModelChoice::kRational, false);
-    });
+    std::vector<fits::PsdFit> fitted(nodes * 3);
+    tbb::parallel_for(std::size_t{0}, nodes * 3,
+                      [&](std::size_t k) { fitted[k] = fits::FitPsd(measured[k], fits::PsdModelChoice::kRational, false); });
 
     airwake::FittedConfiguration fc;
     fc.table.degrees_of_freedom = options.degrees_of_freedom;
