@@ -21,6 +21,7 @@
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "fits/psd_model.h"
+#include "fits/spatial_correlation.h"
 #include "fits/spectral_filter_realization.h"
 #include "fits/welch.h"
 #include "tests/support/temporary_directory.h"
@@ -162,18 +163,13 @@ TEST(FilterTurbulence, CorrelatedPhasesGiveTheModelsCorrelationBetweenPoints) {
     correlated.Step(state, points, stencils, pose, out);
     a[k] = out[0].z, b[k] = out[1].z;
   }
-  double ma = 0, mb = 0;
-  for (std::size_t k = 0; k < n; ++k) ma += a[k], mb += b[k];
-  ma /= n, mb /= n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t k = 0; k < n; ++k) sab += (a[k] - ma) * (b[k] - mb), saa += (a[k] - ma) * (a[k] - ma), sbb += (b[k] - mb) * (b[k] - mb);
   const double rho = std::exp(-3.0 / 8.0);
   // The autocorrelation of the w filter, sampled at dt.
   const std::vector<double> r = turbulence::Autocovariance(turbulence::Discretise(db.configurations[0].filters->filters[2], dt), 2000);
   double sum_r2 = 0;
   for (std::size_t l = 0; l < r.size(); ++l) sum_r2 += (l == 0 ? 1.0 : 2.0) * (r[l] / r[0]) * (r[l] / r[0]);
   const double sigma = (1 - rho * rho) * std::sqrt(sum_r2 / n);
-  EXPECT_NEAR(sab / std::sqrt(saa * sbb), rho, 5 * sigma);
+  EXPECT_NEAR(fits::CorrelationCoefficient(a, b), rho, 5 * sigma);
   // Without a model, correlated phases are refused.
   ShipDatabase plain = testing::LoadFilteredTestDatabase(dir.Sub("plain"));
   const AirwakeModel plain_model(plain);
