@@ -1,7 +1,5 @@
 #include "engine/airwake/filter_table_io.h"
 
-#include <Eigen/Dense>
-
 #include <cmath>
 
 #include "engine/core/format.h"
@@ -31,17 +29,15 @@ turbulence::ContinuousFilter LoadFilter(const io::JsonObject& o) {
   RequireFinite(o, "A", a, n * n);
   RequireFinite(o, "B", b, n);
   RequireFinite(o, "C", c, n);
-  Eigen::MatrixXd m(n, n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j) f.A[i * turbulence::kMaxFilterOrder + j] = m(i, j) = a[i * n + j];
+    for (std::size_t j = 0; j < n; ++j) f.A[i * turbulence::kMaxFilterOrder + j] = a[i * n + j];
     f.B[i] = b[i];
     f.C[i] = c[i];
   }
-  const Eigen::VectorXcd poles = m.eigenvalues();
-  for (Eigen::Index i = 0; i < poles.size(); ++i)
-    if (!(poles(i).real() < 0))
-      throw InputError(o.FieldWhere("A"), "pole " + FormatNumber(poles(i).real()) + " + " + FormatNumber(poles(i).imag()) + "i",
-                       "a filter must be stable (every pole's real part < 0)");
+  const std::complex<double> pole = turbulence::LeastStablePole(f);
+  if (!(pole.real() < 0))
+    throw InputError(o.FieldWhere("A"), "pole " + FormatNumber(pole.real()) + " + " + FormatNumber(pole.imag()) + "i",
+                     "a filter must be stable (every pole's real part < 0)");
   return f;
 }
 

@@ -77,6 +77,15 @@ double StationaryVariance(const ContinuousFilter& filter) {
   return c.dot(p * c);
 }
 
+std::complex<double> LeastStablePole(const ContinuousFilter& filter) {
+  DECKWAKE_DEMAND(filter.order >= 1 && filter.order <= kMaxFilterOrder);
+  const Eigen::VectorXcd poles = ToMatrix(filter.A, filter.order).eigenvalues();
+  std::complex<double> least = poles(0);
+  for (Eigen::Index i = 1; i < poles.size(); ++i)
+    if (!(poles(i).real() <= least.real())) least = poles(i);  // a NaN pole wins: it is not stable
+  return least;
+}
+
 DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, double time_scale, double output_scale) {
   if (!(time_step_s > 0) || !std::isfinite(time_step_s))
     throw std::invalid_argument("spectral filter: time step " + std::to_string(time_step_s) + " must be > 0");
@@ -87,11 +96,11 @@ DiscreteFilter Discretise(const ContinuousFilter& filter, double time_step_s, do
   const Matrix a = time_scale * ToMatrix(filter.A, n);
   Eigen::VectorXd b(n);
   for (int i = 0; i < n; ++i) b(i) = time_scale * filter.B[i];
-  const Eigen::VectorXcd poles = a.eigenvalues();
-  for (int i = 0; i < n; ++i)
-    if (!(poles(i).real() < 0))
-      throw std::invalid_argument("spectral filter: pole " + std::to_string(poles(i).real()) + " + " +
-                                  std::to_string(poles(i).imag()) + "i is not stable (real part must be < 0)");
+  // Time compression by kappa > 0 scales the poles and keeps their signs.
+  const std::complex<double> pole = LeastStablePole(filter);
+  if (!(pole.real() < 0))
+    throw std::invalid_argument("spectral filter: pole " + std::to_string(pole.real()) + " + " + std::to_string(pole.imag()) +
+                                "i is not stable (real part must be < 0)");
   const Matrix q = kWhiteNoiseDensity * b * b.transpose();
   // Van Loan: exp([[-A, Q], [0, A^T]] h) = [[., G12], [0, G22]]; Phi = G22^T, Qd = Phi G12. The block
   // e^(-A h) grows like e^(|Re pole| h), so h = dt / 2^k keeps the exponent near one, and the step is

@@ -18,6 +18,7 @@
 // is the filter with its time compressed by kappa = V / V_c (A -> kappa A, B -> kappa B) and its output
 // scaled by sqrt(V V_c). Discretise() takes both.
 #include <array>
+#include <complex>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -52,6 +53,9 @@ struct DiscreteFilter {
 /// Variance C P C^T of the filter's stationary output (the integral of its one-sided PSD), with P the
 /// solution of A P + P A^T + B B^T / 2 = 0. @pre A stable.
 double StationaryVariance(const ContinuousFilter& filter);
+
+/// The pole of A with the largest real part: the filter is stable when its real part is < 0.
+std::complex<double> LeastStablePole(const ContinuousFilter& filter);
 
 /// Exact discretisation for step `time_step_s`, time compression `time_scale` (kappa) and output
 /// factor `output_scale`. @throws std::invalid_argument for a non-positive step or scale, or an
