@@ -8,6 +8,7 @@ add_library(deckwake_engine
   airwake/filter_turbulence.cpp
   airwake/grid_mapping.cpp
   airwake/rectilinear_grid.cpp
+  airwake/spectrum_refresh.cpp
   airwake/validity_domain.cpp
   airwake/wind_over_deck.cpp
   frames/data_axes.cpp

@@ -52,6 +52,11 @@ class CosineSynthesizer {
   std::size_t term_count() const { return options_.term_count; }
   const TermLayout& layout(std::size_t channel) const { return layouts_[channel]; }
 
+  /// Channel c's term amplitudes a_i [unit], as last set.
+  std::span<const double> amplitudes(std::size_t channel) const {
+    return {amplitude_.data() + channel * options_.term_count, options_.term_count};
+  }
+
   /// Sets channel c's amplitudes from its one-sided PSD [unit^2/Hz] at layout(c).frequency_hz.
   void SetPsd(std::size_t channel, std::span<const double> psd_at_terms);
 

@@ -14,6 +14,7 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
   point_count_ = spec.coupling == Coupling::kMultiElement ? kElementPointCount : 1;
+  refresh_.fill(airwake::SpectrumRefresh(spec.spectrum_refresh));
   if (spec.turbulence) {
     const airwake::WakeState s0 = wake.Resolve(condition_, Pose(0));
     turbulence::SynthesisOptions o;
@@ -72,6 +73,7 @@ AirAtElements<double> AirSampler::Step(double t, const Vec3d& p_WB_W, const Vec3
 
 AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3]) const {
   SampledMean m;
+  m.t_s = t;
   m.points_B = ElementPointsB(aircraft_, flap);
   m.pose = Pose(t);
   m.state = wake_.Resolve(condition_, m.pose);  // quasi-static bank
@@ -97,11 +99,13 @@ void AirSampler::AddTurbulence(SampledMean& m) {
     for (int p = 0; p < point_count_; ++p) m.air_W[p] += m.pose.R_WS * fluctuation_S[p];
     return;
   }
-  for (int p = 0; p < point_count_; ++p)
+  for (int p = 0; p < point_count_; ++p) {
+    if (!SpectrumDue(p, m)) continue;
     for (int c = 0; c < 3; ++c) {
       wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(p * 3 + c).frequency_hz, psd_);
       synth_->SetPsd(p * 3 + c, psd_);
     }
+  }
   synth_->Step(turbulence_);
   for (int p = 0; p < point_count_; ++p)
     m.air_W[p] += m.pose.R_WS * Vec3d{turbulence_[p * 3], turbulence_[p * 3 + 1], turbulence_[p * 3 + 2]};
@@ -117,7 +121,7 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     s[p] = Dot(R_WB * m.points_B[p], along);
     if (s[p] < s[upstream]) upstream = p;
   }
-  double variance[kElementPointCount][3];
+  double (&variance)[kElementPointCount][3] = variance_;
   if (filters_) {
     // The upstream point's filter turbulence, delayed to the others and scaled by target variances.
     for (int p = 0; p < point_count_; ++p) {
@@ -128,7 +132,11 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     filters_->Step(m.state, {&m.p_S[upstream], 1}, {&m.stencil[upstream], 1}, m.pose, upstream_S);
     for (int c = 0; c < 3; ++c) turbulence_[c] = upstream_S[0][c];
   } else {
-    for (int p = 0; p < point_count_; ++p)
+    // The synthesiser follows the upstream point: a new one is evaluated now.
+    if (upstream != upstream_) refresh_[upstream].Reset();
+    upstream_ = upstream;
+    for (int p = 0; p < point_count_; ++p) {
+      if (!SpectrumDue(p, m)) continue;
       for (int c = 0; c < 3; ++c) {
         wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(c).frequency_hz, psd_);
         double v = 0;
@@ -136,6 +144,7 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
         variance[p][c] = v;
         if (p == upstream) synth_->SetPsd(c, psd_);
       }
+    }
     synth_->Step(turbulence_);
   }
   history_->Push(turbulence_.data());
@@ -148,6 +157,10 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     }
     m.air_W[p] += m.pose.R_WS * fluctuation;
   }
+}
+
+bool AirSampler::SpectrumDue(int p, const SampledMean& m) {
+  return refresh_[static_cast<std::size_t>(p)].Due(wake_.database().grid, m.p_S[p], m.t_s);
 }
 
 AirAtElements<double> AirSampler::Assemble(const std::array<Vec3d, kElementPointCount>& air_W, const frames::Rotation<double>& R_WB,

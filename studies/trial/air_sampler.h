@@ -9,6 +9,7 @@
 
 #include "engine/airwake/airwake_model.h"
 #include "engine/airwake/filter_turbulence.h"
+#include "engine/airwake/spectrum_refresh.h"
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/element_points.h"
 #include "engine/rotorcraft/rotorcraft_model.h"
@@ -48,9 +49,13 @@ class AirSampler {
                                          double omega, const double flap[3], Vec3d* mean_air_W = nullptr,
                                          airwake::Domain* domain = nullptr);
 
+  /// The cosine synthesiser (null with filters or without turbulence): its amplitudes, for tests.
+  const turbulence::CosineSynthesizer* synthesizer() const { return synth_ ? &*synth_ : nullptr; }
+
  private:
   /// The wake's mean at the sampled points, with what the turbulence needs to look up their PSDs.
   struct SampledMean {
+    double t_s = 0;
     ship::ShipPose pose;
     airwake::WakeState state;
     std::array<Vec3d, rotorcraft::kElementPointCount> points_B, p_S, air_W;
@@ -67,6 +72,8 @@ class AirSampler {
   // the point's own turbulence level (the square root of its PSD integral over the terms; with filters,
   // of its target variance).
   void AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotation<double>& R_WB, SampledMean& m);
+  // True when point p's spectra are due a new evaluation (spectrum_refresh.h).
+  bool SpectrumDue(int p, const SampledMean& m);
   // The element air velocities, and the five rotor-disk points turned into the inflow perturbation.
   rotorcraft::AirAtElements<double> Assemble(const std::array<Vec3d, rotorcraft::kElementPointCount>& air_W,
                                              const frames::Rotation<double>& R_WB, double omega) const;
@@ -81,6 +88,9 @@ class AirSampler {
   bool convected_ = false;
   std::optional<turbulence::DelayLine> history_;
   std::vector<double> psd_, turbulence_;
+  std::array<airwake::SpectrumRefresh, rotorcraft::kElementPointCount> refresh_;
+  double variance_[rotorcraft::kElementPointCount][3] = {};  ///< [(m/s)^2] convected: each point's, as last evaluated
+  int upstream_ = -1;  ///< convected: the point whose spectra drive the synthesiser
 };
 
 }  // namespace deckwake::trial

@@ -134,7 +134,7 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
   s.coupling = ParseCoupling(o.FieldWhere("coupling"), o.String("coupling"));
   if (o.Has("turbulence")) {
     const io::JsonObject t = o.Object("turbulence");
-    t.RejectUnknownKeys({"enabled", "method", "phase", "terms", "high_frequency_correction"});
+    t.RejectUnknownKeys({"enabled", "method", "phase", "terms", "high_frequency_correction", "spectrum_refresh"});
     if (t.Has("method")) s.turbulence_method = static_cast<turbulence::TurbulenceMethod>(t.Choice("method", {"cosines", "filters"}));
     s.turbulence = t.BoolOr("enabled", true);
     constexpr TurbulencePhase kPhases[] = {TurbulencePhase::kIdentical, TurbulencePhase::kIndependent, TurbulencePhase::kConvected,
@@ -162,6 +162,18 @@ void ParseFlightSettings(const io::JsonObject& o, const std::string& path, Trial
     const double terms = t.NumberOr("terms", 128);
     if (terms < 1 || terms > 4096 || terms != std::floor(terms)) throw InputError(t.FieldWhere("terms"), FormatNumber(terms), "must be an integer in [1, 4096]");
     s.turbulence_terms = static_cast<std::size_t>(terms);
+    if (t.Has("spectrum_refresh")) {
+      const io::JsonObject r = t.Object("spectrum_refresh");
+      r.RejectUnknownKeys({"cell_fraction", "interval_s"});
+      if (s.turbulence_method != turbulence::TurbulenceMethod::kCosines)
+        throw InputError(t.FieldWhere("spectrum_refresh"), "", "applies to \"method\": \"cosines\" only (filters blend their tables every step)");
+      s.spectrum_refresh.cell_fraction = r.NumberOr("cell_fraction", s.spectrum_refresh.cell_fraction);
+      s.spectrum_refresh.interval_s = r.NumberOr("interval_s", s.spectrum_refresh.interval_s);
+      if (!(s.spectrum_refresh.cell_fraction >= 0 && s.spectrum_refresh.cell_fraction <= 1))
+        throw InputError(r.FieldWhere("cell_fraction"), FormatNumber(s.spectrum_refresh.cell_fraction), "must lie in [0, 1] (a fraction of the local grid cell)");
+      if (!(s.spectrum_refresh.interval_s >= 0 && s.spectrum_refresh.interval_s <= 10))
+        throw InputError(r.FieldWhere("interval_s"), FormatNumber(s.spectrum_refresh.interval_s), "must lie in [0, 10] s");
+    }
   }
   s.duration_s = o.PositiveNumber("duration_s");
   s.time_step_s = o.PositiveNumber("time_step_s");

@@ -10,6 +10,7 @@
 #include "engine/pilot/human_operator.h"
 #include "engine/pilot/reference_trajectory.h"
 #include "engine/ship/ship_motion.h"
+#include "engine/airwake/spectrum_refresh.h"
 #include "engine/turbulence/high_frequency_correction.h"
 #include "engine/turbulence/turbulence_method.h"
 #include "fits/pilot_gain_synthesis.h"
@@ -36,6 +37,8 @@ struct TrialSpec {
   bool turbulence = true;
   TurbulencePhase phase = TurbulencePhase::kIdentical;
   std::size_t turbulence_terms = 128;
+  /// When the cosine amplitudes of a sampled point are re-evaluated (engine/airwake/spectrum_refresh.h).
+  airwake::SpectrumRefreshOptions spectrum_refresh;
   turbulence::TurbulenceMethod turbulence_method = turbulence::TurbulenceMethod::kCosines;
   turbulence::HighFrequencyCorrection high_frequency;  ///< seed 001's band-pass correction (filters only)
   Vec3d start_S_m;                  ///< [m] CG start point in the ship frame S
