@@ -1,65 +1,94 @@
 #pragma once
-// A minimal SIMD-style pack: N lanes of double, each holding a different trial, with the arithmetic
-// and the math functions the templated physics uses, lane by lane. It exists to prove that the hot
-// physics is written once for any scalar type (DESIGN.md); a vectorised library type (std::simd,
-// xsimd) can replace it behind the same interface.
-#include <cmath>
+// A SIMD pack: N lanes of double, one trial per lane (DESIGN.md: the hot physics is written once for
+// any scalar type). Built on the compiler's vector types (GCC/Clang `vector_size`), so that +, -, *,
+// / and comparisons are single vector instructions of the width the build targets (AVX-512: 8 lanes,
+// AVX2: 4, SSE2: 2; cmake/DeckwakeCompilerFlags.cmake) and, for wider or narrower N, split or joined
+// by the compiler. Each lane rounds exactly as a scalar double would: IEEE operations, no FMA
+// contraction (-ffp-contract=off), and the transcendental functions come from engine/core/
+// vector_math.h, one branch-free source for double and packs, so that a pack's lane is bit for bit
+// the scalar result.
+#include <cstdint>
 
 #include "engine/core/scalar.h"
 
+#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace deckwake::simd {
+
+// The compiler's vector types of N doubles (and N 64-bit integers for bit work and masks); spelled
+// per N because GCC drops `vector_size` from an alias that depends on a template parameter.
+template <int N>
+struct VectorTypes;
+#define DECKWAKE_VECTOR_TYPES(n)                                          \
+  template <>                                                             \
+  struct VectorTypes<n> {                                                 \
+    typedef double Vec __attribute__((vector_size(8 * n)));               \
+    typedef std::int64_t Bits __attribute__((vector_size(8 * n)));        \
+    typedef std::uint64_t UBits __attribute__((vector_size(8 * n)));      \
+  };
+DECKWAKE_VECTOR_TYPES(1)
+DECKWAKE_VECTOR_TYPES(2)
+DECKWAKE_VECTOR_TYPES(4)
+DECKWAKE_VECTOR_TYPES(8)
+DECKWAKE_VECTOR_TYPES(16)
+#undef DECKWAKE_VECTOR_TYPES
 
 template <int N>
 struct Pack {
   static constexpr int kLanes = N;
+  using Vec = typename VectorTypes<N>::Vec;
+  using Bits = typename VectorTypes<N>::Bits;
+  using UBits = typename VectorTypes<N>::UBits;
+  /// A lane mask: all bits set where true (what vector comparisons give).
   struct Mask {
-    bool v[N];
+    Bits v;
   };
-  double v[N];
+  Vec v;
 
   Pack() : v{} {}
-  Pack(double s) {  // NOLINT: implicit, like a scalar constant
-    for (double& x : v) x = s;
+  Pack(double s) : v(Vec{} + s) {}  // NOLINT: implicit, like a scalar constant
+  static Pack FromVec(Vec x) {
+    Pack p;
+    p.v = x;
+    return p;
   }
-#define DECKWAKE_PACK_OP(op)                                                   \
-  friend Pack operator op(const Pack& a, const Pack& b) {                      \
-    Pack r;                                                                    \
-    for (int i = 0; i < N; ++i) r.v[i] = a.v[i] op b.v[i];                     \
-    return r;                                                                  \
-  }                                                                            \
-  Pack& operator op##=(const Pack& b) { return *this = *this op b; }
+#define DECKWAKE_PACK_OP(op)                                                                 \
+  friend Pack operator op(const Pack& a, const Pack& b) { return FromVec(a.v op b.v); }    \
+  Pack& operator op##=(const Pack& b) {                                                     \
+    v = v op b.v;                                                                           \
+    return *this;                                                                           \
+  }
   DECKWAKE_PACK_OP(+)
   DECKWAKE_PACK_OP(-)
   DECKWAKE_PACK_OP(*)
   DECKWAKE_PACK_OP(/)
 #undef DECKWAKE_PACK_OP
-  friend Pack operator-(const Pack& a) {
-    Pack r;
-    for (int i = 0; i < N; ++i) r.v[i] = -a.v[i];
-    return r;
-  }
+  friend Pack operator-(const Pack& a) { return FromVec(-a.v); }
 };
 
-#define DECKWAKE_PACK_FN1(name)                       \
-  template <int N>                                    \
-  Pack<N> name(const Pack<N>& a) {                    \
-    Pack<N> r;                                        \
-    for (int i = 0; i < N; ++i) r.v[i] = std::name(a.v[i]); \
-    return r;                                         \
-  }
-DECKWAKE_PACK_FN1(sqrt)
-DECKWAKE_PACK_FN1(cos)
-DECKWAKE_PACK_FN1(sin)
-DECKWAKE_PACK_FN1(tan)
-DECKWAKE_PACK_FN1(atan)
-DECKWAKE_PACK_FN1(asin)
-DECKWAKE_PACK_FN1(tanh)
-DECKWAKE_PACK_FN1(abs)
-#undef DECKWAKE_PACK_FN1
+/// |x|: the sign bit cleared (exact).
 template <int N>
-Pack<N> atan2(const Pack<N>& y, const Pack<N>& x) {
+Pack<N> abs(const Pack<N>& a) {
+  using B = typename Pack<N>::Bits;
+  return Pack<N>::FromVec((typename Pack<N>::Vec)((B)a.v & (B{} + 0x7fffffffffffffffLL)));  // NOLINT: vector bit casts
+}
+
+/// Correctly rounded square root, lane by lane (IEEE: the same bits as std::sqrt).
+template <int N>
+Pack<N> sqrt(const Pack<N>& a) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm512_sqrt_pd((__m512d)a.v));
+#endif
+#if defined(__AVX__)
+  if constexpr (N == 4) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm256_sqrt_pd((__m256d)a.v));
+#endif
+#if defined(__SSE2__)
+  if constexpr (N == 2) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm_sqrt_pd((__m128d)a.v));
+#endif
   Pack<N> r;
-  for (int i = 0; i < N; ++i) r.v[i] = std::atan2(y.v[i], x.v[i]);
+  for (int i = 0; i < N; ++i) r.v[i] = __builtin_sqrt(a.v[i]);
   return r;
 }
 
@@ -68,4 +97,21 @@ Pack<N> atan2(const Pack<N>& y, const Pack<N>& x) {
 namespace deckwake {
 template <int N>
 inline constexpr bool kIsPack<simd::Pack<N>> = true;
+
+/// The pack width of this build's vector unit (cmake/DeckwakeCompilerFlags.cmake, DECKWAKE_SIMD):
+/// 8 lanes with AVX-512, 4 with AVX, 2 with SSE2, 1 otherwise.
+#if defined(__AVX512F__)
+inline constexpr int kNativeLanes = 8;
+inline constexpr const char* kNativeIsa = "avx512";
+#elif defined(__AVX__)
+inline constexpr int kNativeLanes = 4;
+inline constexpr const char* kNativeIsa = "avx2";
+#elif defined(__SSE2__)
+inline constexpr int kNativeLanes = 2;
+inline constexpr const char* kNativeIsa = "sse2";
+#else
+inline constexpr int kNativeLanes = 1;
+inline constexpr const char* kNativeIsa = "portable";
+#endif
+using NativePack = simd::Pack<kNativeLanes>;
 }  // namespace deckwake

@@ -28,23 +28,39 @@ double ValueOf(const T& x) {
 template <typename T>
 auto LessThan(const T& a, double b) {
   if constexpr (kIsPack<T>) {
-    typename T::Mask m;
-    for (int i = 0; i < T::kLanes; ++i) m.v[i] = ValueOf(a.v[i]) < b;
-    return m;
+    return typename T::Mask{a.v < b};
   } else {
     return ValueOf(a) < b;
+  }
+}
+
+/// a > b, lane by lane for packs (false for NaN, like LessThan).
+template <typename T>
+auto GreaterThan(const T& a, double b) {
+  if constexpr (kIsPack<T>) {
+    return typename T::Mask{a.v > b};
+  } else {
+    return ValueOf(a) > b;
+  }
+}
+
+/// a == 0 (either sign), lane by lane for packs (false for NaN).
+template <typename T>
+auto IsZero(const T& a) {
+  if constexpr (kIsPack<T>) {
+    return typename T::Mask{a.v == 0.0};
+  } else {
+    return ValueOf(a) == 0.0;
   }
 }
 
 /// a >= b, lane by lane for packs (the negation of LessThan).
 template <typename T>
 auto AtLeast(const T& a, double b) {
-  auto m = LessThan(a, b);
   if constexpr (kIsPack<T>) {
-    for (bool& x : m.v) x = !x;
-    return m;
+    return typename T::Mask{~LessThan(a, b).v};
   } else {
-    return !m;
+    return !LessThan(a, b);
   }
 }
 
@@ -54,9 +70,7 @@ M Both(const M& a, const M& b) {
   if constexpr (std::is_same_v<M, bool>) {
     return a && b;
   } else {
-    M m;
-    for (std::size_t i = 0; i < sizeof(m.v) / sizeof(m.v[0]); ++i) m.v[i] = a.v[i] && b.v[i];
-    return m;
+    return M{a.v & b.v};
   }
 }
 
@@ -65,9 +79,7 @@ M Both(const M& a, const M& b) {
 template <typename T, typename M>
 T Select(const M& mask, const T& a, const T& b) {
   if constexpr (kIsPack<T>) {
-    T r;
-    for (int i = 0; i < T::kLanes; ++i) r.v[i] = mask.v[i] ? a.v[i] : b.v[i];
-    return r;
+    return T::FromVec(mask.v ? a.v : b.v);
   } else {
     return mask ? a : b;
   }
@@ -81,9 +93,7 @@ template <typename T>
 T MinOf(const T& a, const T& b) {
   // a < b lane by lane, comparing values (derivatives follow the selected side).
   if constexpr (kIsPack<T>) {
-    T r;
-    for (int i = 0; i < T::kLanes; ++i) r.v[i] = ValueOf(a.v[i]) < ValueOf(b.v[i]) ? a.v[i] : b.v[i];
-    return r;
+    return T::FromVec(a.v < b.v ? a.v : b.v);
   } else {
     return ValueOf(a) < ValueOf(b) ? a : b;
   }

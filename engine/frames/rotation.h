@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/core/vec3.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::frames {
 
@@ -36,9 +37,7 @@ struct Rotation {
 /// starboard down, theta > 0 bow up, psi the heading.
 template <typename T>
 Rotation<T> RotationFromEuler321(const T& phi, const T& theta, const T& psi) {
-  using std::cos;
-  using std::sin;
-  const T cf = cos(phi), sf = sin(phi), ct = cos(theta), st = sin(theta), cp = cos(psi), sp = sin(psi);
+  const T cf = math::Cos(phi), sf = math::Sin(phi), ct = math::Cos(theta), st = math::Sin(theta), cp = math::Cos(psi), sp = math::Sin(psi);
   return {{{ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp},
            {ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp},
            {-st, sf * ct, cf * ct}}};

@@ -16,6 +16,7 @@
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/main_rotor.h"
 #include "engine/rotorcraft/quaternion.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -43,27 +44,24 @@ ElementLoads<T> SelectLoads(const decltype(AtLeast(T(), 0.0))& moving, const Ele
 
 template <typename T>
 ElementLoads<T> EvaluateFuselage(const FuselageParameters& f, const Vec3<T>& air_B) {
-  using std::asin;
-  using std::atan2;
-  using std::sqrt;
   const Vec3<T> v_raw = -air_B;
   const auto moving = AtLeast(Dot(v_raw, v_raw), kMinimumElementAirspeed_mps * kMinimumElementAirspeed_mps);
   // Where it does not move, a harmless stand-in flow whose loads are then discarded.
   const Vec3<T> v_r{Select(moving, v_raw.x, T(1)), Select(moving, v_raw.y, T(0)), Select(moving, v_raw.z, T(0))};
   const T speed2 = Dot(v_r, v_r);
-  const T speed = sqrt(speed2);
+  const T speed = math::Sqrt(speed2);
   // Rearward flow is folded onto the tables (front-back symmetric body): alpha in [-90, 90] deg,
   // continuous through u_r = 0.
   using std::abs;
-  const T alpha = atan2(v_r.z, abs(v_r.x));
-  const T beta = asin(v_r.y / speed);
+  const T alpha = math::Atan2(v_r.z, abs(v_r.x));
+  const T beta = math::Asin(v_r.y / speed);
   const T q = T(0.5 * kSeaLevelDensity_kg_m3) * speed2;
   const T drag = TableAt(f.alpha_rad, f.drag_m2, alpha) + TableAt(f.beta_rad, f.drag_increment_m2, beta);
   const T lift = TableAt(f.alpha_rad, f.lift_m2, alpha);
   const T side = TableAt(f.beta_rad, f.side_m2, beta);
   // Wind axes: x_w along v_r, z_w perpendicular to it in the plane of symmetry (lift is along -z_w).
   const Vec3<T> x_w = (T(1) / speed) * v_r;
-  const T xz = sqrt(v_r.x * v_r.x + v_r.z * v_r.z + T(1e-12));
+  const T xz = math::Sqrt(v_r.x * v_r.x + v_r.z * v_r.z + T(1e-12));
   const Vec3<T> z_w{-v_r.z / xz, T(0), v_r.x / xz};
   const Vec3<T> y_w = Cross(z_w, x_w);
   ElementLoads<T> out;
@@ -76,9 +74,6 @@ ElementLoads<T> EvaluateFuselage(const FuselageParameters& f, const Vec3<T>& air
 /// A lifting surface in the x-z plane (stabiliser, lift up) or the x-y plane (fin, side force).
 template <typename T>
 ElementLoads<T> EvaluateSurface(const LiftingSurfaceParameters& s, const Vec3<T>& air_B, bool vertical) {
-  using std::atan2;
-  using std::sqrt;
-  using std::tanh;
   const Vec3<T> v_raw = -air_B;
   // The flow in the surface's plane of action: x-z for the stabiliser, x-y for the fin.
   const T normal_raw = vertical ? v_raw.y : v_raw.z;
@@ -86,19 +81,17 @@ ElementLoads<T> EvaluateSurface(const LiftingSurfaceParameters& s, const Vec3<T>
                               kMinimumElementAirspeed_mps * kMinimumElementAirspeed_mps);
   const T along = Select(moving, v_raw.x, T(1)), normal_component = Select(moving, normal_raw, T(0));
   const T in_plane2 = along * along + normal_component * normal_component;
-  const T speed = sqrt(in_plane2);
+  const T speed = math::Sqrt(in_plane2);
   // Stabiliser: alpha = incidence + atan2(w_r, u_r) (lift up, -z). Fin: alpha = incidence - atan2(v_r, u_r)
   // (side force +y: air from the right pushes the fin left).
   // The angle to the chord line in (-90, 90] deg (reversed flow is flow on a reversed section);
   // C_L follows a sin 2 alpha / 2 shape, linear near zero and zero in flow normal to the surface, so
   // that the load is continuous however the flow turns.
-  using std::atan;
-  using std::sin;
   using std::abs;
   const T along_safe = Select(LessThan(abs(along), 1e-9), SignOf(along) * T(1e-9), along);
-  const T flow_angle = atan(normal_component / along_safe);
+  const T flow_angle = math::Atan(normal_component / along_safe);
   const T alpha = vertical ? T(s.incidence_rad) - flow_angle : T(s.incidence_rad) + flow_angle;
-  const T cl = T(s.cl_max) * tanh(T(s.lift_slope_per_rad / s.cl_max) * (T(0.5) * sin(T(2) * alpha)));
+  const T cl = T(s.cl_max) * math::Tanh(T(s.lift_slope_per_rad / s.cl_max) * (T(0.5) * math::Sin(T(2) * alpha)));
   const T cd = T(s.cd0) + cl * cl / T(units::kPi * 4.0);
   const T q_area = T(0.5 * kSeaLevelDensity_kg_m3 * s.dynamic_pressure_ratio * s.area_m2) * in_plane2;
   // Unit vectors: drag along the air velocity in the plane; lift perpendicular to it.

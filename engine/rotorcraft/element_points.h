@@ -10,6 +10,7 @@
 #include "engine/core/units.h"
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/rotorcraft_model.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -29,9 +30,9 @@ inline std::array<Vec3d, kElementPointCount> ElementPointsB(const Aircraft& a, c
   const double s = a.main_rotor.counterclockwise_from_above ? 1.0 : -1.0;  // H' -> H mirrors y
   for (int k = 0; k < 4; ++k) {
     const double psi = units::DegToRad(90.0 * k), r = 0.75 * a.main_rotor.radius_m;
-    const double beta = flap ? flap[0] + flap[1] * std::cos(psi) + flap[2] * std::sin(psi) : 0.0;
+    const double beta = flap ? flap[0] + flap[1] * math::Cos(psi) + flap[2] * math::Sin(psi) : 0.0;
     // r (cos beta e_r - sin beta e_z) in H' (up is -z), mirrored to H.
-    const Vec3d in_H{-r * std::cos(beta) * std::cos(psi), s * r * std::cos(beta) * std::sin(psi), -r * std::sin(beta)};
+    const Vec3d in_H{-r * math::Cos(beta) * math::Cos(psi), s * r * math::Cos(beta) * math::Sin(psi), -r * math::Sin(beta)};
     p[kDisk0 + k] = a.main_rotor.hub_position_m + R_BH * in_H;
   }
   return p;

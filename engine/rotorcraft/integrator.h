@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/rotorcraft/rotorcraft_model.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -21,9 +22,8 @@ void StepRungeKutta4(const Aircraft& a, StateVector<T>& x, const ControlVector<T
   for (std::size_t i = 0; i < x.size(); ++i) stage[i] = x[i] + dt * k3[i];
   EvaluateRotorcraft(a, stage, u, air, k4);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] += dt / T(6) * (k1[i] + T(2) * k2[i] + T(2) * k3[i] + k4[i]);
-  using std::sqrt;
   T* q = &x[state::kQuaternion];
-  const T n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const T n = math::Sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (int i = 0; i < 4; ++i) q[i] /= n;
 }
 

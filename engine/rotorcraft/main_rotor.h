@@ -31,6 +31,7 @@
 #include "engine/core/vec3.h"
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/quaternion.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -68,10 +69,6 @@ T RotorFlapFrequencySquared(const MainRotorParameters& r, const T& omega) {
 
 template <typename T>
 RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput<T>& in) {
-  using std::atan;
-  using std::cos;
-  using std::sin;
-  using std::sqrt;
   const double rho = kSeaLevelDensity_kg_m3;
   const double R = rp.radius_m, e = rp.hinge_offset_m;
   const T omega = in.omega, omega_R = in.omega * T(R);
@@ -86,12 +83,12 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
   T load[3] = {T(0), T(0), T(0)};         // C_T, C_s, C_c before normalisation
   for (int k = 0; k < kRotorAzimuthSamples; ++k) {
     const double psi = 2.0 * units::kPi * (k + 0.5) / kRotorAzimuthSamples;
-    const double c = std::cos(psi), s = std::sin(psi);
+    const double c = math::Cos(psi), s = math::Sin(psi);
     const Vec3<T> e_r{T(-c), T(s), T(0)}, e_t{T(s), T(c), T(0)};
     const T beta = in.flap[0] + in.flap[1] * c + in.flap[2] * s;
     const T beta_dot = in.flap_rate[0] + in.flap_rate[1] * c + in.flap_rate[2] * s +
                        omega * (in.flap[2] * c - in.flap[1] * s);
-    const T cb = cos(beta), sb = sin(beta);
+    const T cb = math::Cos(beta), sb = math::Sin(beta);
     const Vec3<T> blade = cb * e_r - sb * e_z;  // along the flapped blade (up is -z)
     const Vec3<T> normal = sb * e_r + cb * e_z; // blade's flap normal, pointing down
     const T pitch_root = in.theta0 + in.theta1s * s + in.theta1c * c;
@@ -106,13 +103,13 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
       const Vec3<T> w = in.air_velocity_H + induced * e_z - v_element;  // air relative to the element
       const T u_t = -Dot(w, e_t), u_p = Dot(w, normal);
       const T speed2 = u_t * u_t + u_p * u_p;
-      const T speed = sqrt(speed2 + T(1e-12));
+      const T speed = math::Sqrt(speed2 + T(1e-12));
       // Inflow angle atan(U_P / U_T): continuous through the reverse-flow region (U_T < 0), where the
       // element then lifts downward for positive pitch, as in blade-element theory; atan2 would jump
       // by 2 pi where U_P changes sign in reversed flow.
       using std::abs;
       const T u_t_safe = Select(LessThan(abs(u_t), 1e-9), SignOf(u_t) * T(1e-9), u_t);
-      const T alpha = pitch_root + T(rp.twist_rad * r / R) - atan(u_p / u_t_safe);
+      const T alpha = pitch_root + T(rp.twist_rad * r / R) - math::Atan(u_p / u_t_safe);
       const T q_dyn = T(0.5 * rho * rp.chord_m * dr) * speed2;
       // Tip loss: the element lifts over its share of the lifting span (up to B R), continuous in B.
       const double lifting = std::clamp((rp.tip_loss_factor * R - (r - 0.5 * dr)) / dr, 0.0, 1.0);
@@ -155,7 +152,7 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
   const T mu_x = in.air_velocity_H.x / omega_R, mu_y = in.air_velocity_H.y / omega_R;
   const T mu2 = mu_x * mu_x + mu_y * mu_y;
   const T lambda_t = in.inflow[0] + in.air_velocity_H.z / omega_R;  // total inflow through the disc, down +
-  const T v_total = sqrt(mu2 + lambda_t * lambda_t + T(1e-14));  // regulariser: finite derivatives at zero flow
+  const T v_total = math::Sqrt(mu2 + lambda_t * lambda_t + T(1e-14));  // regulariser: finite derivatives at zero flow
   // Floored: in the vortex-ring region (descent between v_i and 2 v_i) it would reach zero.
   const T v_mass = MaxOf((mu2 + lambda_t * (lambda_t + in.inflow[0])) / v_total, 1e-3);
   // tan(chi/2) times cos / sin of the downwind azimuth, without the azimuth itself (finite at hover).

@@ -6,13 +6,13 @@
 
 #include "engine/core/vec3.h"
 #include "engine/frames/rotation.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
 template <typename T>
 frames::Rotation<T> RotationFromQuaternion(const T* q) {
-  using std::sqrt;
-  const T n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const T n = math::Sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   const T w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
   return {{{T(1) - T(2) * (y * y + z * z), T(2) * (x * y - w * z), T(2) * (x * z + w * y)},
            {T(2) * (x * y + w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z - w * x)},
@@ -22,10 +22,8 @@ frames::Rotation<T> RotationFromQuaternion(const T* q) {
 /// q for 3-2-1 Euler angles (phi, theta, psi).
 template <typename T>
 void QuaternionFromEuler321(const T& phi, const T& theta, const T& psi, T* q) {
-  using std::cos;
-  using std::sin;
-  const T cf = cos(phi / T(2)), sf = sin(phi / T(2)), ct = cos(theta / T(2)), st = sin(theta / T(2)),
-          cp = cos(psi / T(2)), sp = sin(psi / T(2));
+  const T cf = math::Cos(phi / T(2)), sf = math::Sin(phi / T(2)), ct = math::Cos(theta / T(2)), st = math::Sin(theta / T(2)),
+          cp = math::Cos(psi / T(2)), sp = math::Sin(psi / T(2));
   q[0] = cf * ct * cp + sf * st * sp;
   q[1] = sf * ct * cp - cf * st * sp;
   q[2] = cf * st * cp + sf * ct * sp;
@@ -35,10 +33,8 @@ void QuaternionFromEuler321(const T& phi, const T& theta, const T& psi, T* q) {
 /// Euler angles (phi, theta, psi) of q.
 template <typename T>
 Vec3<T> Euler321FromQuaternion(const T* q) {
-  using std::asin;
-  using std::atan2;
   const frames::Rotation<T> R = RotationFromQuaternion(q);
-  return {atan2(R.m[2][1], R.m[2][2]), asin(-R.m[2][0]), atan2(R.m[1][0], R.m[0][0])};
+  return {math::Atan2(R.m[2][1], R.m[2][2]), math::Asin(-R.m[2][0]), math::Atan2(R.m[1][0], R.m[0][0])};
 }
 
 /// dq/dt for body rates w_B: q_dot = 1/2 q (x) (0, w_B).

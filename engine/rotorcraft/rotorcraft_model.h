@@ -19,6 +19,7 @@
 #include "engine/rotorcraft/quaternion.h"
 #include "engine/rotorcraft/rotorcraft_state.h"
 #include "engine/rotorcraft/tail_rotor.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -181,9 +182,8 @@ void EvaluateRotorcraft(const Aircraft& a, const StateVector<T>& x, const Contro
     outputs->tail_rotor_power_w = tail.power;
     outputs->engine_torque_nm = engine_torque;
     outputs->thrust_coefficient = rotor.thrust_coefficient;
-    using std::sqrt;
     outputs->main_rotor_thrust_n = -rotor.force_H.z;
-    outputs->main_rotor_hub_moment_nm = sqrt(rotor.moment_H.x * rotor.moment_H.x + rotor.moment_H.y * rotor.moment_H.y);
+    outputs->main_rotor_hub_moment_nm = math::Sqrt(rotor.moment_H.x * rotor.moment_H.x + rotor.moment_H.y * rotor.moment_H.y);
   }
 }
 

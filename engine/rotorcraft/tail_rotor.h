@@ -14,6 +14,7 @@
 #include "engine/core/vec3.h"
 #include "engine/rotorcraft/aircraft.h"
 #include "engine/rotorcraft/main_rotor.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::rotorcraft {
 
@@ -28,7 +29,7 @@ struct TailRotorOutput {
 /// Unit thrust axis of the tail rotor in B: lateral toward the thrust side, canted up.
 inline Vec3d TailRotorThrustAxis(const TailRotorParameters& t) {
   const double side = t.thrust_to_starboard ? 1.0 : -1.0;
-  return {0.0, side * std::cos(t.cant_rad), -std::sin(t.cant_rad)};
+  return {0.0, side * math::Cos(t.cant_rad), -math::Sin(t.cant_rad)};
 }
 
 /// Unit rotation vector of the tail rotor in B (right-hand rule): along the shaft, with a positive y
@@ -43,7 +44,6 @@ inline Vec3d TailRotorSpinAxis(const TailRotorParameters& t) {
 template <typename T>
 TailRotorOutput<T> EvaluateTailRotor(const TailRotorParameters& tp, const Vec3<T>& air_B, const T& omega_tr,
                                      const T& theta0) {
-  using std::sqrt;
   const double rho = kSeaLevelDensity_kg_m3, R = tp.radius_m, B = tp.tip_loss_factor;
   const double sigma = tp.blade_count * tp.chord_m / (units::kPi * R);
   const Vec3d axis_d = TailRotorThrustAxis(tp);
@@ -61,11 +61,11 @@ TailRotorOutput<T> EvaluateTailRotor(const TailRotorParameters& tp, const Vec3<T
   const T thrust_at_zero_inflow = a_sigma_2 * pitch_terms;
   const T inflow_slope = a_sigma_2 * T(B * B / 2.0);  // -dC_T/dlambda
   const T sign = SignOf(thrust_at_zero_inflow);
-  const T magnitude = sqrt(inflow_slope * inflow_slope + T(8) * sign * thrust_at_zero_inflow);
+  const T magnitude = math::Sqrt(inflow_slope * inflow_slope + T(8) * sign * thrust_at_zero_inflow);
   T lambda_i = sign * (magnitude - inflow_slope) / T(4);
   for (int iteration = 0; iteration < 12; ++iteration) {
     const T lambda = lambda_c + lambda_i;
-    const T root = sqrt(mu2 + lambda * lambda + T(1e-10));
+    const T root = math::Sqrt(mu2 + lambda * lambda + T(1e-10));
     const T g = T(2) * lambda_i * root - (thrust_at_zero_inflow - inflow_slope * lambda);
     using std::abs;
     T dg = T(2) * root + T(2) * lambda_i * lambda / root + inflow_slope;
