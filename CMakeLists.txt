@@ -29,6 +29,7 @@ add_library(Random123 INTERFACE)
 target_include_directories(Random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 
 add_subdirectory(engine)
+add_subdirectory(kernels)
 add_subdirectory(fits)
 add_subdirectory(reports)
 add_subdirectory(studies)

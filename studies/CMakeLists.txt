@@ -32,8 +32,9 @@ add_library(deckwake_studies
   cli/wake_command.cpp
   cli/trim_command.cpp
   cli/point_argument.cpp
+  cli/bench_command.cpp
 )
-target_link_libraries(deckwake_studies PUBLIC deckwake_engine deckwake_fits deckwake_reports CLI11::CLI11 TBB::tbb PRIVATE deckwake_version)
+target_link_libraries(deckwake_studies PUBLIC deckwake_engine deckwake_kernels deckwake_fits deckwake_reports CLI11::CLI11 TBB::tbb PRIVATE deckwake_version)
 
 add_executable(deckwake cli/main.cpp)
 target_link_libraries(deckwake PRIVATE deckwake_studies deckwake_version)

@@ -15,6 +15,7 @@ endfunction()
 deckwake_add_test_executable(engine_tests engine)
 deckwake_add_test_executable(fits_tests fits)
 deckwake_add_test_executable(reports_tests reports)
+deckwake_add_test_executable(kernels_tests kernels)
 deckwake_add_test_executable(studies_tests studies)
 # The HTML report is rendered in Debian's headless Chromium (installed by .ci/install-packages).
 find_program(DECKWAKE_CHROMIUM NAMES chromium chromium-browser)

@@ -2,7 +2,7 @@
 // A SIMD pack: N lanes of double, one trial per lane (DESIGN.md: the hot physics is written once for
 // any scalar type). Built on the compiler's vector types (GCC/Clang `vector_size`), so that +, -, *,
 // / and comparisons are single vector instructions of the width the build targets (AVX-512: 8 lanes,
-// AVX2: 4, SSE2: 2; cmake/DeckwakeCompilerFlags.cmake) and, for wider or narrower N, split or joined
+// AVX2: 4, SSE2: 2; kernels/ is compiled for DECKWAKE_SIMD, cmake/DeckwakeCompilerFlags.cmake) and, for wider or narrower N, split or joined
 // by the compiler. Each lane rounds exactly as a scalar double would: IEEE operations, no FMA
 // contraction (-ffp-contract=off), and the transcendental functions come from engine/core/
 // vector_math.h, one branch-free source for double and packs, so that a pack's lane is bit for bit
@@ -79,7 +79,9 @@ Pack<N> abs(const Pack<N>& a) {
 template <int N>
 Pack<N> sqrt(const Pack<N>& a) {
 #if defined(__AVX512F__)
-  if constexpr (N == 8) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm512_sqrt_pd((__m512d)a.v));
+  // The masked builtin with every lane selected: GCC 12's _mm512_sqrt_pd warns on its own placeholder.
+  if constexpr (N == 8)
+    return Pack<N>::FromVec((typename Pack<N>::Vec)__builtin_ia32_sqrtpd512_mask((__v8df)a.v, (__v8df)a.v, (__mmask8)0xff, _MM_FROUND_CUR_DIRECTION));
 #endif
 #if defined(__AVX__)
   if constexpr (N == 4) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm256_sqrt_pd((__m256d)a.v));
@@ -98,8 +100,9 @@ namespace deckwake {
 template <int N>
 inline constexpr bool kIsPack<simd::Pack<N>> = true;
 
-/// The pack width of this build's vector unit (cmake/DeckwakeCompilerFlags.cmake, DECKWAKE_SIMD):
-/// 8 lanes with AVX-512, 4 with AVX, 2 with SSE2, 1 otherwise.
+/// The pack width of the vector unit this translation unit is compiled for: 8 lanes with AVX-512, 4
+/// with AVX, 2 with SSE2, 1 otherwise. Only kernels/ is compiled for the DECKWAKE_SIMD instruction
+/// set (cmake/DeckwakeCompilerFlags.cmake); ask kernels/ for its width, not this constant.
 #if defined(__AVX512F__)
 inline constexpr int kNativeLanes = 8;
 inline constexpr const char* kNativeIsa = "avx512";
@@ -114,4 +117,5 @@ inline constexpr int kNativeLanes = 1;
 inline constexpr const char* kNativeIsa = "portable";
 #endif
 using NativePack = simd::Pack<kNativeLanes>;
+
 }  // namespace deckwake

@@ -19,5 +19,6 @@ void AddReplayCommand(CLI::App& app, RunStep& run);
 void AddFitCommands(CLI::App& app, RunStep& run);
 void AddImportCommands(CLI::App& app, RunStep& run);
 void AddExportCommands(CLI::App& app, RunStep& run);
+void AddBenchCommand(CLI::App& app, RunStep& run);
 
 }  // namespace deckwake::cli

@@ -5,9 +5,15 @@
 
 #include "deckwake/version.h"
 #include "engine/core/input_error.h"
+#include "kernels/rotorcraft_batch.h"
 #include "studies/cli/commands.h"
 
 int main(int argc, char** argv) {
+  if (const char* missing = deckwake::kernels::MissingCpuFeature()) {
+    std::fprintf(stderr, "deckwake: the batch kernels were built for %s (DECKWAKE_SIMD) and this CPU lacks %s; "
+                 "rebuild with -DDECKWAKE_SIMD=auto on this machine\n", deckwake::kernels::KernelInstructionSet(), missing);
+    return 1;
+  }
   CLI::App app{"deckwake: helicopter operations in a ship's air-wake (Monte Carlo study engine)"};
   app.require_subcommand(0, 1);
   bool version = false;
@@ -23,13 +29,15 @@ int main(int argc, char** argv) {
   deckwake::cli::AddFitCommands(app, run);
   deckwake::cli::AddImportCommands(app, run);
   deckwake::cli::AddExportCommands(app, run);
+  deckwake::cli::AddBenchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   if (version) {
-    std::printf("deckwake %s (git %s, %s build)\n", deckwake::kVersion, deckwake::kGitRevision, deckwake::kBuildType);
+    std::printf("deckwake %s (git %s, %s build, SIMD %s: %d lanes)\n", deckwake::kVersion, deckwake::kGitRevision, deckwake::kBuildType,
+                deckwake::kernels::KernelInstructionSet(), deckwake::kernels::RotorcraftBatchWidth());
     return 0;
   }
   if (!run) {

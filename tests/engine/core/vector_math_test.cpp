@@ -125,7 +125,7 @@ void ExpectLanesEqualScalar() {
     }
     if (trial == 0) {
       x.v[0] = kNaN;  // NaN and the axes in lane 0
-      if (N > 1) y.v[1] = 0.0, x.v[1] = 0.0;
+      if constexpr (N > 1) y.v[1] = 0.0, x.v[1] = 0.0;
     }
     const P results[] = {Sin(x), Cos(x), Atan(x), Atan2(y, x), Asin(x * P(1.0 / 31)), Exp(x), Log(p), Pow(p, 2.0 / 3.0),
                          Tanh(x), Sqrt(p), simd::abs(x), MinOf(x, y), Select(LessThan(x, 0.5), x, y)};

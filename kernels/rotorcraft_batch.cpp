@@ -1,0 +1,116 @@
+#include "kernels/rotorcraft_batch.h"
+
+#include "engine/core/demand.h"
+#include "engine/core/pack.h"
+#include "engine/rotorcraft/integrator.h"
+#include "engine/rotorcraft/rotorcraft_model.h"
+
+namespace deckwake::kernels {
+namespace {
+
+using namespace rotorcraft;
+
+// Lane l .. l + width of array row `row` as a Lane value, and back.
+template <typename Lane>
+Lane Load(const std::vector<double>& a, std::size_t lanes, std::size_t row, std::size_t l) {
+  if constexpr (kIsPack<Lane>) {
+    Lane x;
+    __builtin_memcpy(&x.v, &a[row * lanes + l], sizeof(x.v));
+    return x;
+  } else {
+    return a[row * lanes + l];
+  }
+}
+template <typename Lane>
+void Store(std::vector<double>& a, std::size_t lanes, std::size_t row, std::size_t l, const Lane& x) {
+  if constexpr (kIsPack<Lane>) {
+    __builtin_memcpy(&a[row * lanes + l], &x.v, sizeof(x.v));
+  } else {
+    a[row * lanes + l] = x;
+  }
+}
+
+template <typename Lane>
+constexpr std::size_t WidthOf() {
+  if constexpr (kIsPack<Lane>) {
+    return static_cast<std::size_t>(Lane::kLanes);
+  } else {
+    return 1;
+  }
+}
+
+template <typename Lane>
+void Advance(const Aircraft& aircraft, RotorcraftBatch& b, double dt_s, int steps) {
+  constexpr std::size_t kWidth = WidthOf<Lane>();
+  DECKWAKE_DEMAND(b.lanes % kWidth == 0);
+  for (std::size_t l = 0; l < b.lanes; l += kWidth) {
+    StateVector<Lane> x;
+    ControlVector<Lane> u;
+    AirAtElements<Lane> air;
+    for (std::size_t i = 0; i < state::kCount; ++i) x[i] = Load<Lane>(b.state, b.lanes, i, l);
+    for (int i = 0; i < 4; ++i) u[i] = Load<Lane>(b.controls, b.lanes, i, l);
+    Vec3<Lane>* velocities[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
+    for (int e = 0; e < 5; ++e)
+      for (int c = 0; c < 3; ++c) (*velocities[e])[c] = Load<Lane>(b.air, b.lanes, static_cast<std::size_t>(3 * e + c), l);
+    for (int i = 0; i < 3; ++i) air.rotor_inflow_perturbation[i] = Load<Lane>(b.air, b.lanes, static_cast<std::size_t>(15 + i), l);
+    RotorcraftOutputs<Lane> first_stage;
+    for (int k = 0; k < steps; ++k) StepRungeKutta4(aircraft, x, u, air, dt_s, &first_stage);
+    for (std::size_t i = 0; i < state::kCount; ++i) Store(b.state, b.lanes, i, l, x[i]);
+    Store(b.loads, b.lanes, 0, l, first_stage.main_rotor_thrust_n);
+    Store(b.loads, b.lanes, 1, l, first_stage.main_rotor_hub_moment_nm);
+    Store(b.loads, b.lanes, 2, l, first_stage.main_rotor_power_w);
+  }
+}
+
+}  // namespace
+
+RotorcraftBatch MakeRotorcraftBatch(std::size_t trials, int width) {
+  DECKWAKE_DEMAND(trials >= 1 && width >= 1);
+  RotorcraftBatch b;
+  b.trials = trials;
+  const auto w = static_cast<std::size_t>(width);
+  b.lanes = (trials + w - 1) / w * w;
+  b.state.assign(state::kCount * b.lanes, 0.0);
+  b.controls.assign(4 * b.lanes, 0.0);
+  b.air.assign(kAirValues * b.lanes, 0.0);
+  b.loads.assign(kLoadValues * b.lanes, 0.0);
+  return b;
+}
+
+void PadRotorcraftBatch(RotorcraftBatch& b) {
+  auto pad = [&](std::vector<double>& a, std::size_t rows) {
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t l = b.trials; l < b.lanes; ++l) a[r * b.lanes + l] = a[r * b.lanes + b.trials - 1];
+  };
+  pad(b.state, state::kCount);
+  pad(b.controls, 4);
+  pad(b.air, kAirValues);
+}
+
+int RotorcraftBatchWidth() { return kNativeLanes; }
+const char* KernelInstructionSet() { return kNativeIsa; }
+
+const char* MissingCpuFeature() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+#if defined(__AVX512F__)
+  if (!__builtin_cpu_supports("avx512f")) return "avx512f";
+  if (!__builtin_cpu_supports("avx512dq")) return "avx512dq";
+  if (!__builtin_cpu_supports("avx512vl")) return "avx512vl";
+#endif
+#if defined(__AVX2__)
+  if (!__builtin_cpu_supports("avx2")) return "avx2";
+#endif
+#endif
+  return nullptr;
+}
+
+void AdvanceRotorcraftBatch(const Aircraft& aircraft, RotorcraftBatch& batch, double dt_s, int steps, bool scalar) {
+  if (scalar) {
+    Advance<double>(aircraft, batch, dt_s, steps);
+  } else {
+    Advance<NativePack>(aircraft, batch, dt_s, steps);
+  }
+}
+
+}  // namespace deckwake::kernels

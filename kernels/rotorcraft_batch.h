@@ -1,0 +1,61 @@
+#pragma once
+// The batched rotorcraft step (issue 9, "CPU batch kernel"): a batch of trials in structure-of-arrays
+// form, one lane per trial, advanced by Runge-Kutta 4 steps of the 11-DOF model
+// (engine/rotorcraft/rotorcraft_model.h) with each lane's controls and air held over the step, and
+// the loads of the first Runge-Kutta stage kept for the metrics. The same templated model source
+// runs on `Lane` = double (the scalar reference build of this kernel) and on a SIMD pack
+// (engine/core/pack.h: the build's native width), so that the two give every lane bit for bit the
+// same numbers. A batch whose trial count is not a multiple of the pack width is padded with copies
+// of its last trial (idle lanes cost as much as busy ones, and are counted as cost by `deckwake
+// bench`), never run on the scalar path.
+//
+// What this kernel does not do yet: sample the wake, run the pilot and accumulate the metrics inside
+// the batch loop (the study runner still flies each trial through studies/trial/flight_trial.cpp).
+#include <cstddef>
+#include <vector>
+
+#include "engine/rotorcraft/aircraft.h"
+#include "engine/rotorcraft/rotorcraft_state.h"
+
+namespace deckwake::kernels {
+
+/// Doubles per lane of the air a trial's elements see (AirAtElements: five velocities in W and the
+/// three rotor-inflow perturbation terms).
+inline constexpr int kAirValues = 5 * 3 + 3;
+/// The first-stage loads the batch keeps per lane: main-rotor thrust [N], hub moment [N m], power [W].
+inline constexpr int kLoadValues = 3;
+
+/// A batch's arrays, each (quantity x lanes), lane fastest: x[i * lanes + l].
+struct RotorcraftBatch {
+  std::size_t trials = 0;  ///< the batch's real trials
+  std::size_t lanes = 0;   ///< trials padded to a multiple of the pack width
+  std::vector<double> state;     ///< (state::kCount x lanes) [SI, rotorcraft_state.h]
+  std::vector<double> controls;  ///< (4 x lanes) [rad] blade angles
+  std::vector<double> air;       ///< (kAirValues x lanes) [m/s], inflow terms [-]
+  std::vector<double> loads;     ///< (kLoadValues x lanes) from the first stage of the last step
+
+  /// Bytes one lane holds (state, controls, air, loads).
+  static constexpr std::size_t BytesPerLane() {
+    return sizeof(double) * (rotorcraft::state::kCount + 4 + kAirValues + kLoadValues);
+  }
+};
+
+/// A batch for `trials` trials padded to a multiple of `width` lanes, zero-filled.
+RotorcraftBatch MakeRotorcraftBatch(std::size_t trials, int width);
+
+/// Fills the padding lanes (after the real ones are filled) with copies of the last real trial, so
+/// that no padding lane flies from an unphysical state.
+void PadRotorcraftBatch(RotorcraftBatch& batch);
+
+/// Advances every lane by `steps` RK4 steps of dt_s with the SIMD pack of the build (Lane width
+/// kNativeLanes) or, with `scalar` true, one double at a time: the scalar reference build.
+void AdvanceRotorcraftBatch(const rotorcraft::Aircraft& aircraft, RotorcraftBatch& batch, double dt_s, int steps, bool scalar);
+
+/// The lane width AdvanceRotorcraftBatch uses for the SIMD path, and its instruction set.
+int RotorcraftBatchWidth();
+const char* KernelInstructionSet();
+
+/// The instruction set the kernels are compiled for that the running CPU lacks, or null.
+const char* MissingCpuFeature();
+
+}  // namespace deckwake::kernels
