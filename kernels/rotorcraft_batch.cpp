@@ -39,6 +39,23 @@ constexpr std::size_t WidthOf() {
   }
 }
 
+// The air rows in AirAtElements order: the five element velocities (x, y, z each), then the inflow terms.
+template <typename T, typename Visit>
+void VisitAirValues(AirAtElements<T>& air, Visit&& visit) {
+  Vec3<T>* velocities[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
+  std::size_t row = 0;
+  for (Vec3<T>* v : velocities)
+    for (int c = 0; c < 3; ++c) visit(row++, (*v)[c]);
+  for (T& term : air.rotor_inflow_perturbation) visit(row++, term);
+}
+
+template <typename Lane>
+AirAtElements<Lane> LoadAir(const RotorcraftBatch& b, std::size_t l) {
+  AirAtElements<Lane> air;
+  VisitAirValues(air, [&](std::size_t row, Lane& value) { value = Load<Lane>(b.air, b.lanes, row, l); });
+  return air;
+}
+
 template <typename Lane>
 void Advance(const Aircraft& aircraft, RotorcraftBatch& b, double dt_s, int steps) {
   constexpr std::size_t kWidth = WidthOf<Lane>();
@@ -46,13 +63,9 @@ void Advance(const Aircraft& aircraft, RotorcraftBatch& b, double dt_s, int step
   for (std::size_t l = 0; l < b.lanes; l += kWidth) {
     StateVector<Lane> x;
     ControlVector<Lane> u;
-    AirAtElements<Lane> air;
     for (std::size_t i = 0; i < state::kCount; ++i) x[i] = Load<Lane>(b.state, b.lanes, i, l);
     for (int i = 0; i < 4; ++i) u[i] = Load<Lane>(b.controls, b.lanes, i, l);
-    Vec3<Lane>* velocities[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
-    for (int e = 0; e < 5; ++e)
-      for (int c = 0; c < 3; ++c) (*velocities[e])[c] = Load<Lane>(b.air, b.lanes, static_cast<std::size_t>(3 * e + c), l);
-    for (int i = 0; i < 3; ++i) air.rotor_inflow_perturbation[i] = Load<Lane>(b.air, b.lanes, static_cast<std::size_t>(15 + i), l);
+    const AirAtElements<Lane> air = LoadAir<Lane>(b, l);
     RotorcraftOutputs<Lane> first_stage;
     for (int k = 0; k < steps; ++k) StepRungeKutta4(aircraft, x, u, air, dt_s, &first_stage);
     for (std::size_t i = 0; i < state::kCount; ++i) Store(b.state, b.lanes, i, l, x[i]);
@@ -85,6 +98,17 @@ void PadRotorcraftBatch(RotorcraftBatch& b) {
   pad(b.state, state::kCount);
   pad(b.controls, 4);
   pad(b.air, kAirValues);
+}
+
+void SetTrialAir(RotorcraftBatch& b, std::size_t lane, const AirAtElements<double>& air) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  AirAtElements<double> copy = air;
+  VisitAirValues(copy, [&](std::size_t row, double& value) { b.air[row * b.lanes + lane] = value; });
+}
+
+AirAtElements<double> TrialAir(const RotorcraftBatch& b, std::size_t lane) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  return LoadAir<double>(b, lane);
 }
 
 int RotorcraftBatchWidth() { return kNativeLanes; }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/rotorcraft/aircraft.h"
+#include "engine/rotorcraft/rotorcraft_model.h"
 #include "engine/rotorcraft/rotorcraft_state.h"
 
 namespace deckwake::kernels {
@@ -42,6 +43,11 @@ struct RotorcraftBatch {
 
 /// A batch for `trials` trials padded to a multiple of `width` lanes, zero-filled.
 RotorcraftBatch MakeRotorcraftBatch(std::size_t trials, int width);
+
+/// Lane `lane`'s air, written and read in the model's own form (the batch's row layout stays inside
+/// the kernel).
+void SetTrialAir(RotorcraftBatch& batch, std::size_t lane, const rotorcraft::AirAtElements<double>& air);
+rotorcraft::AirAtElements<double> TrialAir(const RotorcraftBatch& batch, std::size_t lane);
 
 /// Fills the padding lanes (after the real ones are filled) with copies of the last real trial, so
 /// that no padding lane flies from an unphysical state.

@@ -4,7 +4,7 @@ include(GoogleTest)
 function(deckwake_add_test_executable name folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   add_executable(${name} ${sources} support/test_database.cpp support/temporary_directory.cpp support/test_aircraft.cpp
-                         support/allocation_counter.cpp support/deckwake_process.cpp)
+                         support/allocation_counter.cpp support/deckwake_process.cpp support/shipped_lynx_fixture.cpp)
   target_link_libraries(${name} PRIVATE deckwake_studies GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DECKWAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              DECKWAKE_BINARY="$<TARGET_FILE:deckwake>")

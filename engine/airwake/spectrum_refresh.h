@@ -12,7 +12,7 @@
 //     evaluation (outside the grid the nearest cell's size stands in for the transition's scale), or
 //   - was last evaluated more than `interval_s` ago (the ship's motion changes the configuration
 //     blend and the height above the sea even for a point fixed in S).
-// The error this holds is bounded by tests/engine/airwake/spectrum_refresh_test.cpp: for a move of
+// The error this holds is bounded in tests/studies/trial/air_sampler_test.cpp: for a move of
 // fractions phi_j of the cell along the axes, |S - S_held| <= sum_j phi_j E_j (E_j the largest nodal
 // difference along axis j) and hence |a - a_held| <= sqrt(2 df sum_j phi_j E_j).
 // cell_fraction = interval_s = 0 evaluates every step (the exact reference).
@@ -42,13 +42,14 @@ class SpectrumRefresh {
   /// Forget the last evaluation (the next Due answers true).
   void Reset() { evaluated_ = false; }
 
- private:
+  /// The grid cell holding p_S (clamped into the grid box first): its axis indices and edge lengths.
   struct CellOf {
     std::array<std::size_t, 3> index{};
     Vec3d size_m;  ///< [m] the cell's edge lengths
   };
   static CellOf Locate(const RectilinearGrid& grid, const Vec3d& p_S);
 
+ private:
   SpectrumRefreshOptions options_;
   bool evaluated_ = false;
   Vec3d p_S_m;          ///< [m] where the last evaluation was made

@@ -41,16 +41,17 @@ kernels::RotorcraftBatch TrimmedBatch(const rotorcraft::Aircraft& aircraft, int 
     const double d = 0.01 * static_cast<double>(l);
     for (std::size_t i = 0; i < rotorcraft::state::kCount; ++i) b.state[i * b.lanes + l] = trim.state[i];
     for (std::size_t i = 0; i < 4; ++i) b.controls[i * b.lanes + l] = trim.controls[i];
+    rotorcraft::AirAtElements<double> air;
+    Vec3d* element_air[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
     for (int e = 0; e < 5; ++e) {
       const double element = multi_element ? 0.3 * e : 0.0;
-      b.air[static_cast<std::size_t>(3 * e) * b.lanes + l] = 1.0 + d + element;
-      b.air[static_cast<std::size_t>(3 * e + 1) * b.lanes + l] = -0.5 * d - element;
-      b.air[static_cast<std::size_t>(3 * e + 2) * b.lanes + l] = 0.2 * d + 0.5 * element;
+      *element_air[e] = {1.0 + d + element, -0.5 * d - element, 0.2 * d + 0.5 * element};
     }
     if (multi_element) {
-      b.air[15 * b.lanes + l] = 0.002 + 0.0001 * d;
-      b.air[17 * b.lanes + l] = -0.001;
+      air.rotor_inflow_perturbation[0] = 0.002 + 0.0001 * d;
+      air.rotor_inflow_perturbation[2] = -0.001;
     }
+    kernels::SetTrialAir(b, l, air);
   }
   kernels::PadRotorcraftBatch(b);
   return b;

@@ -121,12 +121,11 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     s[p] = Dot(R_WB * m.points_B[p], along);
     if (s[p] < s[upstream]) upstream = p;
   }
-  double (&variance)[kElementPointCount][3] = variance_;
   if (filters_) {
     // The upstream point's filter turbulence, delayed to the others and scaled by target variances.
     for (int p = 0; p < point_count_; ++p) {
       const Vec3d v = filters_->TargetVariance(m.state, m.p_S[p], m.stencil[p], m.pose);
-      for (int c = 0; c < 3; ++c) variance[p][c] = v[c];
+      for (int c = 0; c < 3; ++c) variance_[p][c] = v[c];
     }
     Vec3d upstream_S[1];
     filters_->Step(m.state, {&m.p_S[upstream], 1}, {&m.stencil[upstream], 1}, m.pose, upstream_S);
@@ -141,7 +140,7 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
         wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(c).frequency_hz, psd_);
         double v = 0;
         for (std::size_t k = 0; k < psd_.size(); ++k) v += psd_[k] * synth_->layout(c).bandwidth_hz[k];
-        variance[p][c] = v;
+        variance_[p][c] = v;
         if (p == upstream) synth_->SetPsd(c, psd_);
       }
     }
@@ -152,7 +151,7 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     const double delay_s = (s[p] - s[upstream]) / speed;
     Vec3d fluctuation;
     for (int c = 0; c < 3; ++c) {
-      const double scale = variance[upstream][c] > 0 ? std::sqrt(variance[p][c] / variance[upstream][c]) : 0.0;
+      const double scale = variance_[upstream][c] > 0 ? std::sqrt(variance_[p][c] / variance_[upstream][c]) : 0.0;
       fluctuation[c] = scale * history_->Read(c, delay_s);
     }
     m.air_W[p] += m.pose.R_WS * fluctuation;

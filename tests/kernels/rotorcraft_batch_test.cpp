@@ -35,8 +35,12 @@ class RotorcraftBatchTest : public ::testing::Test {
   static void FillTrial(RotorcraftBatch& b, std::size_t lane, int t) {
     for (std::size_t i = 0; i < state::kCount; ++i) b.state[i * b.lanes + lane] = trim_->state[i];
     for (std::size_t i = 0; i < 4; ++i) b.controls[i * b.lanes + lane] = trim_->controls[i] + (i == 0 ? 0.001 * t : 0.0);
-    for (std::size_t k = 0; k < 15; ++k) b.air[k * b.lanes + lane] = 0.5 * std::sin(0.7 * t + static_cast<double>(k));
-    b.air[15 * b.lanes + lane] = 0.001 * t;
+    AirAtElements<double> air;
+    Vec3d* v[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
+    for (int e = 0; e < 5; ++e)
+      for (int c = 0; c < 3; ++c) (*v[e])[c] = 0.5 * std::sin(0.7 * t + 3 * e + c);
+    air.rotor_inflow_perturbation[0] = 0.001 * t;
+    SetTrialAir(b, lane, air);
   }
   static Aircraft* aircraft_;
   static fits::TrimResult* trim_;
@@ -81,13 +85,10 @@ TEST_F(RotorcraftBatchTest, EachLaneIsTheTrialCodesStepAndDoesNotDependOnItsBatc
     // And the scalar trial code: StepRungeKutta4<double> with the lane's inputs.
     StateVector<double> x;
     ControlVector<double> u;
-    AirAtElements<double> air;
     for (std::size_t i = 0; i < state::kCount; ++i) x[i] = trim_->state[i];
     for (std::size_t i = 0; i < 4; ++i) u[i] = batch.controls[i * batch.lanes + l];
-    Vec3d* v[5] = {&air.fuselage_W, &air.horizontal_stabiliser_W, &air.fin_W, &air.tail_rotor_W, &air.main_rotor_hub_W};
-    for (int e = 0; e < 5; ++e)
-      for (int c = 0; c < 3; ++c) (*v[e])[c] = batch.air[static_cast<std::size_t>(3 * e + c) * batch.lanes + l];
-    for (int i = 0; i < 3; ++i) air.rotor_inflow_perturbation[i] = batch.air[static_cast<std::size_t>(15 + i) * batch.lanes + l];
+    const AirAtElements<double> air = TrialAir(batch, l);
+    EXPECT_EQ(air.rotor_inflow_perturbation[0], 0.001 * (static_cast<double>(l) + 3));
     RotorcraftOutputs<double> loads;
     for (int k = 0; k < 20; ++k) StepRungeKutta4(*aircraft_, x, u, air, 0.01, &loads);
     for (std::size_t i = 0; i < state::kCount; ++i) {

@@ -10,25 +10,14 @@
 #include <iostream>
 #include <map>
 
-#include "engine/airwake/database_io.h"
-#include "engine/rotorcraft/aircraft_io.h"
 #include "fits/welch.h"
+#include "tests/support/shipped_lynx_fixture.h"
 
 namespace deckwake::trial {
 namespace {
 
-const std::string kRoot = DECKWAKE_SOURCE_DIR;
-
-class AirSamplerRefreshTest : public ::testing::Test {
+class AirSamplerRefreshTest : public testing::ShippedLynxTest {
  protected:
-  static void SetUpTestSuite() {
-    db_ = new airwake::ShipDatabase(airwake::LoadShipDatabase(kRoot + "/studies/ships/la_fayette_synthetic"));
-    aircraft_ = new rotorcraft::Aircraft(rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/lynx.json"));
-  }
-  static void TearDownTestSuite() {
-    delete db_;
-    delete aircraft_;
-  }
   // 50 kt from 15 deg, ship at rest: exactly the tabulated configuration v50_b15 (not mirrored, no
   // blend), so inside the grid the PSD is that configuration's trilinear interpolant and the bound
   // below applies as derived.
@@ -43,11 +32,7 @@ class AirSamplerRefreshTest : public ::testing::Test {
     s.spectrum_refresh = refresh;
     return s;
   }
-  static airwake::ShipDatabase* db_;
-  static rotorcraft::Aircraft* aircraft_;
 };
-airwake::ShipDatabase* AirSamplerRefreshTest::db_ = nullptr;
-rotorcraft::Aircraft* AirSamplerRefreshTest::aircraft_ = nullptr;
 
 // The largest nodal difference along each axis of the cell holding p_S, per component and term:
 // E[c][j][k] = max over the cell's 4 edges along axis j of |S(node + e_j) - S(node)| at term k.
@@ -81,11 +66,10 @@ EdgeBounds CellEdgeBounds(const airwake::AirwakeModel& wake, const airwake::Wake
 }
 
 // Flies the held and the exact sampler along one path and checks the amplitude bound and the spectrum.
-void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft,
-                           const airwake::SpectrumRefreshOptions& held_options, const TrialSpec& held_spec,
+void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft, const TrialSpec& held_spec,
                            const TrialSpec& exact_spec) {
   AirSampler held(held_spec, wake, aircraft), exact(exact_spec, wake, aircraft);
-  airwake::SpectrumRefresh mirror_of_rule(held_options);  // replays the sampler's rule: where it evaluated
+  airwake::SpectrumRefresh mirror_of_rule(held_spec.spectrum_refresh);  // replays the sampler's rule: where it evaluated
 
   // A straight path through the grid's interior, 10 % to 90 % of the box on each axis in 60 s
   // (about 0.5 m/s: a hover's drift), held at 15 % of the box above its top to stay out of the
@@ -120,22 +104,17 @@ void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::
     }
     // The bound: |a - a_held| <= sqrt(2 df sum_j phi_j E_j), phi_j the move since the evaluation in
     // cells along axis j (both points in one cell: a cell change is a refresh).
-    std::array<std::size_t, 3> cell;
-    Vec3d size;
-    for (int j = 0; j < 3; ++j) {
-      const AxisPosition at = LocateOnAxis(grid.axis(j), p_S[j]);
-      cell[j] = at.cell;
-      size[j] = grid.axis(j)[at.cell + 1] - grid.axis(j)[at.cell];
-    }
-    auto found = bounds.find(cell);
-    if (found == bounds.end()) found = bounds.emplace(cell, CellEdgeBounds(wake, wake.Resolve(condition, pose), pose, cell, layout)).first;
+    const airwake::SpectrumRefresh::CellOf cell = airwake::SpectrumRefresh::Locate(grid, p_S);
+    auto found = bounds.find(cell.index);
+    if (found == bounds.end())
+      found = bounds.emplace(cell.index, CellEdgeBounds(wake, wake.Resolve(condition, pose), pose, cell.index, layout)).first;
     for (int c = 0; c < 3; ++c) {
       const std::span<const double> ah = held.synthesizer()->amplitudes(c), ae = exact.synthesizer()->amplitudes(c);
       double a_max = 0;
       for (double a : ae) a_max = std::max(a_max, a);
       for (std::size_t i = 0; i < ah.size(); ++i) {
         double dS = 0;
-        for (int j = 0; j < 3; ++j) dS += std::abs(p_S[j] - evaluated_at[j]) / size[j] * found->second[c][j][i];
+        for (int j = 0; j < 3; ++j) dS += std::abs(p_S[j] - evaluated_at[j]) / cell.size_m[j] * found->second[c][j][i];
         const double bound = std::sqrt(2.0 * layout.bandwidth_hz[i] * dS);
         const double error = std::abs(ah[i] - ae[i]);
         ASSERT_LE(error, bound + 1e-12 * a_max) << "t " << t << " component " << c << " term " << i;
@@ -187,7 +166,7 @@ TEST_F(AirSamplerRefreshTest, HeldAmplitudesStayWithinTheTrilinearBoundAndTheSpe
   // The defaults (0.25 of a cell, 0.25 s: here the interval sets the pace), then the cell rule alone.
   for (const airwake::SpectrumRefreshOptions held : {airwake::SpectrumRefreshOptions{}, airwake::SpectrumRefreshOptions{0.25, 10.0}}) {
     SCOPED_TRACE("cell fraction " + std::to_string(held.cell_fraction) + ", interval " + std::to_string(held.interval_s) + " s");
-    CheckHeldAgainstExact(wake, *aircraft_, held, Spec(held), Spec({0.0, 0.0}));
+    CheckHeldAgainstExact(wake, *aircraft_, Spec(held), Spec({0.0, 0.0}));
   }
 }
 

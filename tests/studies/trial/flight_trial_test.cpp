@@ -11,6 +11,7 @@
 #include "engine/rotorcraft/aircraft_io.h"
 #include "fits/band_rms.h"
 #include "fits/pilot_gain_synthesis.h"
+#include "tests/support/shipped_lynx_fixture.h"
 #include "tests/support/temporary_directory.h"
 #include "tests/support/test_database.h"
 
@@ -19,16 +20,8 @@ namespace {
 
 const std::string kRoot = DECKWAKE_SOURCE_DIR;
 
-class FlightTrialTest : public ::testing::Test {
+class FlightTrialTest : public testing::ShippedLynxTest {
  protected:
-  static void SetUpTestSuite() {
-    db_ = new airwake::ShipDatabase(airwake::LoadShipDatabase(kRoot + "/studies/ships/la_fayette_synthetic"));
-    aircraft_ = new rotorcraft::Aircraft(rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/lynx.json"));
-  }
-  static void TearDownTestSuite() {
-    delete db_;
-    delete aircraft_;
-  }
   TrialSpec Spec(Coupling coupling) const {
     TrialSpec s;
     s.coupling = coupling;
@@ -37,11 +30,7 @@ class FlightTrialTest : public ::testing::Test {
     s.turbulence_terms = 32;
     return s;
   }
-  static airwake::ShipDatabase* db_;
-  static rotorcraft::Aircraft* aircraft_;
 };
-airwake::ShipDatabase* FlightTrialTest::db_ = nullptr;
-rotorcraft::Aircraft* FlightTrialTest::aircraft_ = nullptr;
 
 TEST_F(FlightTrialTest, MultiElementInAUniformWakeEqualsMassPoint) {
   // No true wind, ship making 20 kt, far astern of the ship: the air is uniform (-V_ship) at every
