@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/vec3.h"
+#include "engine/rotorcraft/rotor_quadrature.h"
 
 namespace deckwake::rotorcraft {
 
@@ -29,6 +30,7 @@ struct MainRotorParameters {
   double polar_inertia_kgm2 = 0;          ///< rotor and drive about the shaft
   Vec3d hub_position_m;                   ///< hub centre from the CG, in B
   double shaft_tilt_forward_rad = 0, shaft_tilt_lateral_rad = 0;
+  RotorQuadrature quadrature;             ///< nodes filled by MakeRotorQuadrature
 };
 
 struct TailRotorParameters {

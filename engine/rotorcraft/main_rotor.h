@@ -1,5 +1,6 @@
 #pragma once
-// Main rotor: blade-element theory integrated over the disc by a radius x azimuth quadrature, with
+// Main rotor: blade-element theory integrated over the disc by a radius x azimuth quadrature
+// (rotor_quadrature.h, chosen in the aircraft file), with
 // multiblade flapping (second order, hinge offset and flap spring) and Pitt-Peters dynamic inflow
 // (seed 001, "Flight Dynamics Simulation Model Overview", eqs. 1-2). Written once on the scalar type.
 //
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/demand.h"
 #include "engine/core/scalar.h"
 #include "engine/core/units.h"
 #include "engine/core/vec3.h"
@@ -35,8 +37,6 @@
 
 namespace deckwake::rotorcraft {
 
-inline constexpr int kRotorAzimuthSamples = 16;
-inline constexpr int kRotorRadialSamples = 10;
 inline constexpr double kSeaLevelDensity_kg_m3 = 1.225;  ///< ISA sea level
 
 /// What the rotor sees and is given, in H' (see above).
@@ -74,16 +74,16 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
   const T omega = in.omega, omega_R = in.omega * T(R);
   const double area = units::kPi * R * R;
   const T load_scale = T(rho * area) * omega_R * omega_R;  // rho pi R^2 (Omega R)^2
-  const double dr = (R - rp.root_cutout_m) / kRotorRadialSamples;
-  const double blades_per_sample = static_cast<double>(rp.blade_count) / kRotorAzimuthSamples;
+  const RotorQuadrature& quad = rp.quadrature;
+  DECKWAKE_DEMAND_MSG(quad.radial_nodes > 0, "the rotor's quadrature nodes are not made (MakeRotorQuadrature)");
+  const double blades_per_sample = static_cast<double>(rp.blade_count) / quad.azimuth_points;
   const Vec3<T> e_z{T(0), T(0), T(1)};
 
   RotorOutput<T> out{};
   T flap_moment[3] = {T(0), T(0), T(0)};  // <M_a>, <M_a cos>, <M_a sin> summed over samples
   T load[3] = {T(0), T(0), T(0)};         // C_T, C_s, C_c before normalisation
-  for (int k = 0; k < kRotorAzimuthSamples; ++k) {
-    const double psi = 2.0 * units::kPi * (k + 0.5) / kRotorAzimuthSamples;
-    const double c = math::Cos(psi), s = math::Sin(psi);
+  for (int k = 0; k < quad.azimuth_points; ++k) {
+    const double c = quad.cos_psi[k], s = quad.sin_psi[k];
     const Vec3<T> e_r{T(-c), T(s), T(0)}, e_t{T(s), T(c), T(0)};
     const T beta = in.flap[0] + in.flap[1] * c + in.flap[2] * s;
     const T beta_dot = in.flap_rate[0] + in.flap_rate[1] * c + in.flap_rate[2] * s +
@@ -93,8 +93,8 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
     const Vec3<T> normal = sb * e_r + cb * e_z; // blade's flap normal, pointing down
     const T pitch_root = in.theta0 + in.theta1s * s + in.theta1c * c;
     const T inflow_harmonic = (in.inflow[1] + in.inflow_perturbation[1]) * s + (in.inflow[2] + in.inflow_perturbation[2]) * c;
-    for (int j = 0; j < kRotorRadialSamples; ++j) {
-      const double r = rp.root_cutout_m + (j + 0.5) * dr;
+    for (int j = 0; j < quad.radial_nodes; ++j) {
+      const double r = quad.r_m[j];
       const Vec3<T> x_e = T(e) * e_r + T(r - e) * blade;  // element from the hub centre
       // Element velocity: rotation (about -z: Omega r e_t), flapping, hub rotation.
       const Vec3<T> spin{T(0), T(0), -omega};
@@ -110,10 +110,9 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
       using std::abs;
       const T u_t_safe = Select(LessThan(abs(u_t), 1e-9), SignOf(u_t) * T(1e-9), u_t);
       const T alpha = pitch_root + T(rp.twist_rad * r / R) - math::Atan(u_p / u_t_safe);
-      const T q_dyn = T(0.5 * rho * rp.chord_m * dr) * speed2;
-      // Tip loss: the element lifts over its share of the lifting span (up to B R), continuous in B.
-      const double lifting = std::clamp((rp.tip_loss_factor * R - (r - 0.5 * dr)) / dr, 0.0, 1.0);
-      const T lift = q_dyn * T(lifting * rp.lift_slope_per_rad) * alpha;
+      const T q_dyn = T(0.5 * rho * rp.chord_m * quad.width_m[j]) * speed2;
+      // Tip loss: the node lifts over its share of the lifting span (up to B R), rotor_quadrature.h.
+      const T lift = q_dyn * T(quad.lifting[j] * rp.lift_slope_per_rad) * alpha;
       const T drag = q_dyn * (T(rp.profile_drag.d0) + T(rp.profile_drag.d1) * alpha + T(rp.profile_drag.d2) * alpha * alpha);
       // Lift perpendicular, drag along the relative air velocity in the (e_t, normal) plane.
       const T f_t = (-lift * u_p - drag * u_t) / speed, f_n = (-lift * u_t + drag * u_p) / speed;
@@ -130,7 +129,7 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
       load[2] += T(blades_per_sample) * up_load * T(r / R) * c;
     }
   }
-  const T inv_samples = T(1.0 / kRotorAzimuthSamples);
+  const T inv_samples = T(1.0 / quad.azimuth_points);
   for (T& m : flap_moment) m *= inv_samples;
 
   // Flapping in multiblade coordinates.

@@ -1,4 +1,4 @@
-// `deckwake bench [--json] [--aircraft FILE] [--trials N] [--steps S]`: this machine's throughput of
+// `deckwake bench [--json] --aircraft FILE [--quadrature RULE:AZxRAD] [--trials N] [--steps S]`: this machine's throughput of
 // the batched rotorcraft kernel (kernels/rotorcraft_batch.h), in trial-steps per second on one core,
 // for its scalar reference build and its SIMD path, mass-point and multi-element air, with the lane
 // width, the rotor quadrature and the bytes each trial holds in the batch. The two paths must agree
@@ -25,9 +25,33 @@ namespace {
 struct BenchOptions {
   std::string aircraft;
   bool json = false;
+  std::string quadrature;  ///< "gauss:8x5": overrides the aircraft file's main-rotor quadrature
   int trials = 64;
   int steps = 200;
 };
+
+// "gauss:8x5" or "midpoint:16x10" into the rotor's quadrature, its nodes remade.
+void OverrideQuadrature(const std::string& text, rotorcraft::MainRotorParameters& rotor) {
+  const std::size_t colon = text.find(':'), x = text.find('x', colon == std::string::npos ? 0 : colon);
+  const std::string rule = text.substr(0, colon);
+  int azimuth = 0, radial = 0;
+  std::size_t used_a = 0, used_r = 0;
+  try {
+    if (colon == std::string::npos || x == std::string::npos) throw std::invalid_argument("");
+    azimuth = std::stoi(text.substr(colon + 1, x - colon - 1), &used_a);
+    radial = std::stoi(text.substr(x + 1), &used_r);
+  } catch (const std::exception&) {
+    used_a = 0;
+  }
+  if ((rule != "gauss" && rule != "midpoint") || used_a != x - colon - 1 || used_r != text.size() - x - 1 || used_a == 0 ||
+      azimuth < 4 || azimuth > rotorcraft::RotorQuadrature::kMaxAzimuthPoints || radial < 1 ||
+      radial > rotorcraft::RotorQuadrature::kMaxRadialNodes - 1)
+    throw InputError("--quadrature", text, "must be gauss:AxR or midpoint:AxR with 4 <= A <= 64 azimuth and 1 <= R <= 16 radial points");
+  rotor.quadrature.radial_rule = rule == "gauss" ? rotorcraft::RotorQuadrature::RadialRule::kGauss : rotorcraft::RotorQuadrature::RadialRule::kMidpoint;
+  rotor.quadrature.azimuth_points = azimuth;
+  rotor.quadrature.radial_points = radial;
+  rotorcraft::MakeRotorQuadrature(rotor.quadrature, rotor.radius_m, rotor.root_cutout_m, rotor.tip_loss_factor);
+}
 
 // A batch of `trials` lanes from one 40 kt trim, each lane's air offset a little so that no two lanes
 // compute the same numbers; multi-element: a different velocity per element and an inflow perturbation.
@@ -83,7 +107,8 @@ bool BitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
 int RunBench(const BenchOptions& o) {
   if (o.trials < 1) throw InputError("--trials", std::to_string(o.trials), "must be >= 1");
   if (o.steps < 1) throw InputError("--steps", std::to_string(o.steps), "must be >= 1");
-  const rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(o.aircraft);
+  rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(o.aircraft);
+  if (!o.quadrature.empty()) OverrideQuadrature(o.quadrature, aircraft.main_rotor);
   const int width = kernels::RotorcraftBatchWidth();
   nlohmann::ordered_json j;
   j["aircraft"] = aircraft.name;
@@ -93,8 +118,7 @@ int RunBench(const BenchOptions& o) {
   j["padded_lanes"] = kernels::MakeRotorcraftBatch(static_cast<std::size_t>(o.trials), width).lanes;
   j["steps"] = o.steps;
   j["time_step_s"] = 0.01;
-  j["rotor_quadrature"] = std::to_string(rotorcraft::kRotorAzimuthSamples) + " azimuth x " +
-                          std::to_string(rotorcraft::kRotorRadialSamples) + " radial midpoints";
+  j["rotor_quadrature"] = rotorcraft::RotorQuadratureName(aircraft.main_rotor.quadrature);
   j["bytes_per_trial"] = kernels::RotorcraftBatch::BytesPerLane();
   j["scope"] = "rotorcraft model + RK4 + first-stage loads; wake sampling, pilot and metrics not in the kernel yet";
   bool identical = true;
@@ -140,6 +164,7 @@ void AddBenchCommand(CLI::App& app, RunStep& run) {
   static BenchOptions o;
   CLI::App* c = app.add_subcommand("bench", "Throughput of the batched rotorcraft kernel on this machine: scalar build and SIMD path");
   c->add_option("--aircraft", o.aircraft, "Aircraft file (studies/aircraft/*.json)")->required();
+  c->add_option("--quadrature", o.quadrature, "Main-rotor quadrature instead of the aircraft file's: gauss:8x5, midpoint:16x10");
   c->add_option("--trials", o.trials, "Trials in the batch (padded to the lane width)")->capture_default_str();
   c->add_option("--steps", o.steps, "RK4 steps of 0.01 s per timing")->capture_default_str();
   c->add_flag("--json", o.json, "Print JSON instead of text");

@@ -23,6 +23,7 @@ MainRotorParameters IdealRotor() {
   r.twist_rad = -0.2;
   r.tip_loss_factor = 1.0;
   r.omega_rad_s = 27;
+  MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
   return r;
 }
 
@@ -40,19 +41,27 @@ TEST(MainRotor, HoverThrustMatchesBladeElementTheory) {
   // (e.g. Johnson, Helicopter Theory, sec. 2.4). The model keeps the exact inflow angle: the
   // difference is O(phi^2) with phi = lambda / x <= 0.3 at the cut-out, weighted by the small inboard
   // lift, and the 10-point midpoint rule adds O(1/N^2): together below 1 %.
+  // Both rules: the default 16 x 10 midpoints and the cheaper Gauss 8 x 5.
   MainRotorParameters r = IdealRotor();
   const double x0 = 0.2;
   r.root_cutout_m = x0 * r.radius_m;
   const double sigma = r.blade_count * r.chord_m / (units::kPi * r.radius_m);
-  for (double theta0 : {0.3, 0.4}) {
-    const double lambda = 0.04;
-    const RotorOutput<double> out = EvaluateMainRotor(r, Hover(theta0, lambda));
-    const double expected = r.lift_slope_per_rad * sigma / 2 *
-                            (theta0 * (1 - x0 * x0 * x0) / 3 + r.twist_rad * (1 - x0 * x0 * x0 * x0) / 4 - lambda * (1 - x0 * x0) / 2);
-    EXPECT_NEAR(out.thrust_coefficient / expected, 1.0, 0.01) << theta0;
-    EXPECT_LT(out.force_H.z, 0.0);  // thrust is up (-z)
-    EXPECT_NEAR(out.force_H.x, 0.0, 1e-6 * std::abs(out.force_H.z));  // axisymmetric in hover
-    EXPECT_NEAR(out.force_H.y, 0.0, 1e-6 * std::abs(out.force_H.z));
+  for (const auto rule : {RotorQuadrature::RadialRule::kMidpoint, RotorQuadrature::RadialRule::kGauss}) {
+    const bool gauss = rule == RotorQuadrature::RadialRule::kGauss;
+    r.quadrature.radial_rule = rule;
+    r.quadrature.azimuth_points = gauss ? 8 : 16;
+    r.quadrature.radial_points = gauss ? 5 : 10;
+    MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
+    for (double theta0 : {0.3, 0.4}) {
+      const double lambda = 0.04;
+      const RotorOutput<double> out = EvaluateMainRotor(r, Hover(theta0, lambda));
+      const double expected = r.lift_slope_per_rad * sigma / 2 *
+                              (theta0 * (1 - x0 * x0 * x0) / 3 + r.twist_rad * (1 - x0 * x0 * x0 * x0) / 4 - lambda * (1 - x0 * x0) / 2);
+      EXPECT_NEAR(out.thrust_coefficient / expected, 1.0, 0.01) << RotorQuadratureName(r.quadrature) << " theta0 " << theta0;
+      EXPECT_LT(out.force_H.z, 0.0);  // thrust is up (-z)
+      EXPECT_NEAR(out.force_H.x, 0.0, 1e-6 * std::abs(out.force_H.z));  // axisymmetric in hover
+      EXPECT_NEAR(out.force_H.y, 0.0, 1e-6 * std::abs(out.force_H.z));
+    }
   }
 }
 
