@@ -48,7 +48,9 @@ struct Pack {
   Vec v;
 
   Pack() : v{} {}
-  Pack(double s) : v(Vec{} + s) {}  // NOLINT: implicit, like a scalar constant
+  // Broadcast as s - (+0), which is s for every s; s + (+0) would turn -0 into +0 and make a lane
+  // differ from the scalar build in the sign of a zero.
+  Pack(double s) : v(s - Vec{}) {}  // NOLINT: implicit, like a scalar constant
   static Pack FromVec(Vec x) {
     Pack p;
     p.v = x;
