@@ -49,6 +49,19 @@ void VisitAirValues(AirAtElements<T>& air, Visit&& visit) {
   for (T& term : air.rotor_inflow_perturbation) visit(row++, term);
 }
 
+// The load rows in RotorcraftOutputs order.
+template <typename T, typename Visit>
+void VisitLoadValues(RotorcraftOutputs<T>& o, Visit&& visit) {
+  Vec3<T>* vectors[7] = {&o.main_rotor_force_B, &o.main_rotor_moment_B, &o.tail_rotor_force_B, &o.fuselage_force_B,
+                         &o.fuselage_moment_B,  &o.stabiliser_force_B,  &o.fin_force_B};
+  std::size_t row = 0;
+  for (Vec3<T>* v : vectors)
+    for (int c = 0; c < 3; ++c) visit(row++, (*v)[c]);
+  for (T* value : {&o.main_rotor_power_w, &o.tail_rotor_power_w, &o.engine_torque_nm, &o.thrust_coefficient, &o.main_rotor_thrust_n,
+                   &o.main_rotor_hub_moment_nm})
+    visit(row++, *value);
+}
+
 template <typename Lane>
 AirAtElements<Lane> LoadAir(const RotorcraftBatch& b, std::size_t l) {
   AirAtElements<Lane> air;
@@ -69,9 +82,7 @@ void Advance(const Aircraft& aircraft, RotorcraftBatch& b, double dt_s, int step
     RotorcraftOutputs<Lane> first_stage;
     for (int k = 0; k < steps; ++k) StepRungeKutta4(aircraft, x, u, air, dt_s, &first_stage);
     for (std::size_t i = 0; i < state::kCount; ++i) Store(b.state, b.lanes, i, l, x[i]);
-    Store(b.loads, b.lanes, 0, l, first_stage.main_rotor_thrust_n);
-    Store(b.loads, b.lanes, 1, l, first_stage.main_rotor_hub_moment_nm);
-    Store(b.loads, b.lanes, 2, l, first_stage.main_rotor_power_w);
+    VisitLoadValues(first_stage, [&](std::size_t row, const Lane& value) { Store(b.loads, b.lanes, row, l, value); });
   }
 }
 
@@ -109,6 +120,30 @@ void SetTrialAir(RotorcraftBatch& b, std::size_t lane, const AirAtElements<doubl
 AirAtElements<double> TrialAir(const RotorcraftBatch& b, std::size_t lane) {
   DECKWAKE_DEMAND(lane < b.lanes);
   return LoadAir<double>(b, lane);
+}
+
+void SetTrialState(RotorcraftBatch& b, std::size_t lane, const StateVector<double>& x) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  for (std::size_t i = 0; i < state::kCount; ++i) b.state[i * b.lanes + lane] = x[i];
+}
+
+StateVector<double> TrialState(const RotorcraftBatch& b, std::size_t lane) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  StateVector<double> x;
+  for (std::size_t i = 0; i < state::kCount; ++i) x[i] = b.state[i * b.lanes + lane];
+  return x;
+}
+
+void SetTrialControls(RotorcraftBatch& b, std::size_t lane, const ControlVector<double>& u) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  for (std::size_t i = 0; i < 4; ++i) b.controls[i * b.lanes + lane] = u[i];
+}
+
+RotorcraftOutputs<double> TrialLoads(const RotorcraftBatch& b, std::size_t lane) {
+  DECKWAKE_DEMAND(lane < b.lanes);
+  RotorcraftOutputs<double> o;
+  VisitLoadValues(o, [&](std::size_t row, double& value) { value = b.loads[row * b.lanes + lane]; });
+  return o;
 }
 
 int RotorcraftBatchWidth() { return kNativeLanes; }

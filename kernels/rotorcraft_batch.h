@@ -23,8 +23,9 @@ namespace deckwake::kernels {
 /// Doubles per lane of the air a trial's elements see (AirAtElements: five velocities in W and the
 /// three rotor-inflow perturbation terms).
 inline constexpr int kAirValues = 5 * 3 + 3;
-/// The first-stage loads the batch keeps per lane: main-rotor thrust [N], hub moment [N m], power [W].
-inline constexpr int kLoadValues = 3;
+/// Doubles per lane of the first-stage loads the batch keeps: every RotorcraftOutputs field (seven
+/// force and moment vectors, then the powers, engine torque, C_T, thrust and hub moment).
+inline constexpr int kLoadValues = 7 * 3 + 6;
 
 /// A batch's arrays, each (quantity x lanes), lane fastest: x[i * lanes + l].
 struct RotorcraftBatch {
@@ -33,7 +34,7 @@ struct RotorcraftBatch {
   std::vector<double> state;     ///< (state::kCount x lanes) [SI, rotorcraft_state.h]
   std::vector<double> controls;  ///< (4 x lanes) [rad] blade angles
   std::vector<double> air;       ///< (kAirValues x lanes) [m/s], inflow terms [-]
-  std::vector<double> loads;     ///< (kLoadValues x lanes) from the first stage of the last step
+  std::vector<double> loads;     ///< (kLoadValues x lanes) [N, N m, W, -] from the first stage of the last step
 
   /// Bytes one lane holds (state, controls, air, loads).
   static constexpr std::size_t BytesPerLane() {
@@ -48,6 +49,11 @@ RotorcraftBatch MakeRotorcraftBatch(std::size_t trials, int width);
 /// the kernel).
 void SetTrialAir(RotorcraftBatch& batch, std::size_t lane, const rotorcraft::AirAtElements<double>& air);
 rotorcraft::AirAtElements<double> TrialAir(const RotorcraftBatch& batch, std::size_t lane);
+/// Lane `lane`'s state and blade angles, written and read; its first-stage loads of the last step.
+void SetTrialState(RotorcraftBatch& batch, std::size_t lane, const rotorcraft::StateVector<double>& x);
+rotorcraft::StateVector<double> TrialState(const RotorcraftBatch& batch, std::size_t lane);
+void SetTrialControls(RotorcraftBatch& batch, std::size_t lane, const rotorcraft::ControlVector<double>& u);
+rotorcraft::RotorcraftOutputs<double> TrialLoads(const RotorcraftBatch& batch, std::size_t lane);
 
 /// Fills the padding lanes (after the real ones are filled) with copies of the last real trial, so
 /// that no padding lane flies from an unphysical state.

@@ -6,9 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -184,15 +181,13 @@ std::vector<TrialRow> RunStudyRows(const StudyContext& c, const RunInfo& info, i
   for (std::size_t id = info.shard - 1; id < n; id += info.shard_count)
     if (!flown[id]) ids.push_back(id);
   std::vector<TrialRow> fresh(ids.size());
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ids.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        fresh[i] = RowOf(c, ids[i], RunStudyTrial(c, ids[i]));
-        if (journal) journal->Append(fresh[i]);
-        if (done) done->fetch_add(1, std::memory_order_relaxed);
-      }
-    });
+  ForEachTrialBatch(ids, threads, StudyBatchSize(), [&](std::span<const std::uint64_t> batch, std::size_t first) {
+    std::vector<TrialRecord> records = RunStudyTrialBatch(c, batch);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      fresh[first + i] = RowOf(c, batch[i], std::move(records[i]));
+      if (journal) journal->Append(fresh[first + i]);
+    }
+    if (done) done->fetch_add(batch.size(), std::memory_order_relaxed);
   });
   if (journal) journal->Flush();
   rows.insert(rows.end(), fresh.begin(), fresh.end());

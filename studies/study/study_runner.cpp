@@ -4,6 +4,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
+#include "engine/core/demand.h"
+#include "kernels/rotorcraft_batch.h"
 #include "studies/trial/flight_trial.h"
 
 namespace deckwake::study {
@@ -22,38 +26,68 @@ StudyFlight::StudyFlight(const StudySpec& s, const airwake::ShipDatabase& databa
       design_(DesignPilot(s, aircraft)),
       context_{s, wake_, aircraft, design_ ? &design_->schedule : nullptr, ExpandCells(s)} {}
 
-trial::TrialResult FlyStudyTrial(const StudyContext& c, std::uint64_t id, bool record_samples, std::size_t output_every) {
-  trial::TrialSpec spec = TrialOf(c.study, c.cells, id);
-  spec.output_every = output_every;
+std::vector<trial::TrialResult> FlyStudyTrials(const StudyContext& c, std::span<const std::uint64_t> ids, bool record_samples,
+                                               std::size_t output_every) {
+  std::vector<trial::TrialSpec> specs;
+  specs.reserve(ids.size());
+  for (const std::uint64_t id : ids) {
+    specs.push_back(TrialOf(c.study, c.cells, id));
+    specs.back().output_every = output_every;
+  }
   trial::TrialOptions options;
   options.record_samples = record_samples;
   options.gains = c.gains;
-  return trial::RunTrial(spec, c.wake, c.aircraft, options);
+  return trial::RunTrialBatch(specs, c.wake, c.aircraft, options);
 }
 
-TrialRecord RunStudyTrial(const StudyContext& c, std::uint64_t id) {
-  trial::TrialResult r = FlyStudyTrial(c, id, /*record_samples=*/false);
-  TrialRecord record;
-  record.draw = DrawDispersions(c.study, id);
-  record.status = r.status;
-  record.reason = std::move(r.reason);
-  record.metrics = r.metrics;
-  record.hold_metrics = r.hold_metrics;
-  record.domain = r.least_measured_domain;
-  return record;
+trial::TrialResult FlyStudyTrial(const StudyContext& c, std::uint64_t id, bool record_samples, std::size_t output_every) {
+  return std::move(FlyStudyTrials(c, {&id, 1}, record_samples, output_every).front());
 }
 
-std::vector<TrialRecord> RunStudyTrials(const StudyContext& c, int threads, std::atomic<std::size_t>* done) {
-  const std::size_t n = c.cells.size() * c.study.trials_per_cell;
-  std::vector<TrialRecord> records(n);
+std::vector<TrialRecord> RunStudyTrialBatch(const StudyContext& c, std::span<const std::uint64_t> ids) {
+  std::vector<trial::TrialResult> results = FlyStudyTrials(c, ids, /*record_samples=*/false);
+  std::vector<TrialRecord> records(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    TrialRecord& record = records[i];
+    trial::TrialResult& r = results[i];
+    record.draw = DrawDispersions(c.study, ids[i]);
+    record.status = r.status;
+    record.reason = std::move(r.reason);
+    record.metrics = r.metrics;
+    record.hold_metrics = r.hold_metrics;
+    record.domain = r.least_measured_domain;
+  }
+  return records;
+}
+
+TrialRecord RunStudyTrial(const StudyContext& c, std::uint64_t id) { return std::move(RunStudyTrialBatch(c, {&id, 1}).front()); }
+
+std::size_t StudyBatchSize() { return static_cast<std::size_t>(kernels::RotorcraftBatchWidth()); }
+
+void ForEachTrialBatch(std::span<const std::uint64_t> ids, int threads, std::size_t size,
+                       const std::function<void(std::span<const std::uint64_t>, std::size_t)>& fly) {
+  DECKWAKE_DEMAND(size >= 1);
+  const std::size_t batches = (ids.size() + size - 1) / size;
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t id = range.begin(); id != range.end(); ++id) {
-        records[id] = RunStudyTrial(c, id);
-        if (done) done->fetch_add(1, std::memory_order_relaxed);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batches, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t b = range.begin(); b != range.end(); ++b) {
+        const std::size_t first = b * size;
+        fly(ids.subspan(first, std::min(size, ids.size() - first)), first);
       }
     });
+  });
+}
+
+std::vector<TrialRecord> RunStudyTrials(const StudyContext& c, int threads, std::atomic<std::size_t>* done, std::size_t batch_size) {
+  const std::size_t n = c.cells.size() * c.study.trials_per_cell;
+  std::vector<std::uint64_t> ids(n);
+  for (std::size_t id = 0; id < n; ++id) ids[id] = id;
+  std::vector<TrialRecord> records(n);
+  ForEachTrialBatch(ids, threads, batch_size, [&](std::span<const std::uint64_t> batch, std::size_t first) {
+    std::vector<TrialRecord> flown = RunStudyTrialBatch(c, batch);
+    for (std::size_t i = 0; i < flown.size(); ++i) records[first + i] = std::move(flown[i]);
+    if (done) done->fetch_add(flown.size(), std::memory_order_relaxed);
   });
   return records;
 }

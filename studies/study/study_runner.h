@@ -4,7 +4,9 @@
 // it over the ids on a TBB task arena, each trial writing its own slot, so that the records (and
 // everything computed from them afterwards, in trial order) do not depend on the thread count.
 #include <atomic>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,11 +59,30 @@ class StudyFlight {
 trial::TrialResult FlyStudyTrial(const StudyContext& context, std::uint64_t trial_id, bool record_samples,
                                  std::size_t output_every = 1);
 
+/// Several trials flown together in one batch of the kernel (trial::RunTrialBatch), each from its
+/// id alone: every result is the one FlyStudyTrial gives that id.
+std::vector<trial::TrialResult> FlyStudyTrials(const StudyContext& context, std::span<const std::uint64_t> trial_ids,
+                                               bool record_samples, std::size_t output_every = 1);
+
 /// One trial, from its id alone.
 TrialRecord RunStudyTrial(const StudyContext& context, std::uint64_t trial_id);
 
+/// Trials by id, flown as one batch; their records in the order of the ids.
+std::vector<TrialRecord> RunStudyTrialBatch(const StudyContext& context, std::span<const std::uint64_t> trial_ids);
+
+/// How many trials the runner flies per batch: one SIMD pack of the kernel (kernels/rotorcraft_batch.h).
+std::size_t StudyBatchSize();
+
+/// Calls `fly(batch, first)` for `ids` cut into consecutive batches of `batch_size` (the last one
+/// shorter; `first` is the batch's position in ids), on a TBB arena of `threads` threads (0: all
+/// cores). Which thread flies a batch changes nothing in it: each batch writes its own slots.
+void ForEachTrialBatch(std::span<const std::uint64_t> ids, int threads, std::size_t batch_size,
+                       const std::function<void(std::span<const std::uint64_t> batch, std::size_t first)>& fly);
+
 /// Every trial of the study on `threads` threads (0: all cores), in slots by trial id; `done`
 /// (optional) counts the trials finished, for a progress display.
-std::vector<TrialRecord> RunStudyTrials(const StudyContext& context, int threads, std::atomic<std::size_t>* done = nullptr);
+/// `batch_size` trials per batch of the kernel (the records do not depend on it).
+std::vector<TrialRecord> RunStudyTrials(const StudyContext& context, int threads, std::atomic<std::size_t>* done = nullptr,
+                                        std::size_t batch_size = StudyBatchSize());
 
 }  // namespace deckwake::study

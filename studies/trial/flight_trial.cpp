@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "engine/airwake/validity_domain.h"
@@ -13,6 +14,8 @@
 #include "engine/rotorcraft/quaternion.h"
 #include "fits/pilot_gain_synthesis.h"
 #include "studies/trial/air_sampler.h"
+#include "engine/core/demand.h"
+#include "kernels/rotorcraft_batch.h"
 
 namespace deckwake::trial {
 namespace {
@@ -109,152 +112,248 @@ fits::TrimResult TrimInAirwake(const TrialSpec& spec, const airwake::AirwakeMode
   return TrimAtStart(spec, sampler, aircraft, condition);
 }
 
-TrialResult RunTrial(const TrialSpec& spec, const airwake::AirwakeModel& wake, const Aircraft& aircraft, const TrialOptions& options) {
-  AirSampler sampler(spec, wake, aircraft);
-  TrialResult result;
-  result.trim = TrimAtStart(spec, sampler, aircraft);
-  if (!result.trim.converged) {
-    result.status = TrialStatus::kNotTrimmed;
-    result.reason = result.trim.failure;
-    return result;
-  }
-  const double dt = spec.time_step_s;
-  const ship::ShipPose pose0 = sampler.Pose(0);
-  const Vec3d p0_W = sampler.ShipOrigin_W(0, pose0) + pose0.R_WS * spec.start_S_m;
-  StateVector<double> x = result.trim.state;
-  for (int i = 0; i < 3; ++i) x[state::kPosition + i] = p0_W[i];
+namespace {
 
-  // The reference: the manoeuvre, or (a trial without one) the start point held at the start heading.
-  pilot::Manoeuvre manoeuvre = spec.manoeuvre;
-  if (!spec.has_manoeuvre) {
-    manoeuvre = pilot::Manoeuvre{};
-    manoeuvre.spot_S_m = spec.start_S_m;
-    manoeuvre.heading_rad = units::DegToRad(spec.heading_deg);
-  }
-  const pilot::ReferenceTrajectory reference(manoeuvre, spec.start_S_m, spec.approach_speed_mps);
-  const ReferenceFrame frame{sampler, manoeuvre.track_deck_motion};
-  const bool is_approach = spec.has_manoeuvre && manoeuvre.type == pilot::ManoeuvreType::kApproach;
+// One trial of a batch: everything of a trial but the model step (its wake sampling, reference,
+// pilot, metrics and history), which the batch runs for all its lanes at once. BeginStep gives the
+// controls and air for step k; EndStep takes the state after it and the loads at its start.
+class TrialLane {
+ public:
+  TrialLane(const TrialSpec& spec, const airwake::AirwakeModel& wake, const Aircraft& aircraft, const TrialOptions& options)
+      : spec_(spec),
+        wake_(wake),
+        aircraft_(aircraft),
+        options_(options),
+        sampler_(spec, wake, aircraft),
+        reference_(ReferenceManoeuvre(spec), spec.start_S_m, spec.approach_speed_mps),
+        frame_{sampler_, reference_.manoeuvre().track_deck_motion},
+        whole_(spec.time_step_s),
+        hold_(spec.time_step_s) {
+    result_.trim = TrimAtStart(spec, sampler_, aircraft);
+    if (!result_.trim.converged) {
+      result_.status = TrialStatus::kNotTrimmed;
+      result_.reason = result_.trim.failure;
+      flying_ = false;
+      return;
+    }
+    dt_ = spec.time_step_s;
+    const ship::ShipPose pose0 = sampler_.Pose(0);
+    const Vec3d p0_W = sampler_.ShipOrigin_W(0, pose0) + pose0.R_WS * spec.start_S_m;
+    x_ = result_.trim.state;
+    for (int i = 0; i < 3; ++i) x_[state::kPosition + i] = p0_W[i];
+    is_approach_ = spec.has_manoeuvre && reference_.manoeuvre().type == pilot::ManoeuvreType::kApproach;
 
-  // The pilot, from the trim.
-  const bool piloted = spec.pilot == PilotType::kMultiLoop;
-  std::optional<fits::PilotDesign> design;
-  const pilot::PilotGainSchedule* gains = options.gains;
-  if (piloted && !gains) {
-    design.emplace(fits::SynthesizePilotGains(aircraft, spec.pilot_design));
-    gains = &design->schedule;
+    // The pilot, from the trim.
+    piloted_ = spec.pilot == PilotType::kMultiLoop;
+    gains_ = options.gains;
+    if (piloted_ && !gains_) {
+      design_.emplace(fits::SynthesizePilotGains(aircraft, spec.pilot_design));
+      gains_ = &design_->schedule;
+    }
+    stick_map_ = EffectiveStickMap(aircraft.controls);
+    const ControlVector<double>& u_trim = result_.trim.controls;
+    pilot_trim_.sticks_pct = SticksFromBladeAngles(aircraft.controls, {u_trim[0], u_trim[1], u_trim[2], u_trim[3]});
+    pilot_trim_.pitch_rad = result_.trim.pitch_rad;
+    pilot_trim_.roll_rad = result_.trim.roll_rad;
+    {
+      const frames::Rotation<double> R_WB = RotationFromQuaternion(&x_[state::kQuaternion]);
+      const Vec3d v_W = R_WB * Vec3d{x_[state::kVelocity], x_[state::kVelocity + 1], x_[state::kVelocity + 2]};
+      const Vec3d air = sampler_.MeanAir(0, p0_W, R_WB, x_[state::kRotorSpeed], &x_[state::kFlap]).fuselage_W - v_W;
+      pilot_trim_.airspeed_mps = std::hypot(air.x, air.y);
+    }
+    pilot::ResetPilot(pilot_trim_, pilot_state_);
+    steps_ = static_cast<std::size_t>(std::floor(spec.duration_s / dt_ + 1e-9));
+    if (options.record_samples) result_.samples.reserve(steps_ / spec.output_every + 2);
+    u_ = u_trim;
+    sticks_ = pilot_trim_.sticks_pct;
   }
-  const StickMap stick_map = EffectiveStickMap(aircraft.controls);
-  const ControlVector<double>& u_trim = result.trim.controls;
-  pilot::PilotTrim pilot_trim;
-  pilot_trim.sticks_pct = SticksFromBladeAngles(aircraft.controls, {u_trim[0], u_trim[1], u_trim[2], u_trim[3]});
-  pilot_trim.pitch_rad = result.trim.pitch_rad;
-  pilot_trim.roll_rad = result.trim.roll_rad;
-  {
-    const frames::Rotation<double> R_WB = RotationFromQuaternion(&x[state::kQuaternion]);
-    const Vec3d v_W = R_WB * Vec3d{x[state::kVelocity], x[state::kVelocity + 1], x[state::kVelocity + 2]};
-    const Vec3d air = sampler.MeanAir(0, p0_W, R_WB, x[state::kRotorSpeed], &x[state::kFlap]).fuselage_W - v_W;
-    pilot_trim.airspeed_mps = std::hypot(air.x, air.y);
-  }
-  pilot::PilotState<double> pilot_state;
-  pilot::ResetPilot(pilot_trim, pilot_state);
+  TrialLane(const TrialLane&) = delete;
+  TrialLane& operator=(const TrialLane&) = delete;
 
-  MetricsAccumulator whole(dt), hold(dt);
-  const std::size_t steps = static_cast<std::size_t>(std::floor(spec.duration_s / dt + 1e-9));
-  if (options.record_samples) result.samples.reserve(steps / spec.output_every + 2);
-  ControlVector<double> u = u_trim;
-  std::array<double, kStickCount> sticks = pilot_trim.sticks_pct;
-  for (std::size_t k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    const frames::Rotation<double> R_WB = RotationFromQuaternion(&x[state::kQuaternion]);
-    const Vec3d p_W{x[state::kPosition], x[state::kPosition + 1], x[state::kPosition + 2]};
-    const Vec3d v_W = R_WB * Vec3d{x[state::kVelocity], x[state::kVelocity + 1], x[state::kVelocity + 2]};
+  bool flying() const { return flying_; }
+  std::size_t steps() const { return steps_; }
+  const StateVector<double>& state() const { return x_; }
+  const ControlVector<double>& controls() const { return u_; }
+  const AirAtElements<double>& air() const { return air_; }
+
+  /// Samples the wake and runs the pilot for step k: state(), controls() and air() are then the step's.
+  void BeginStep(std::size_t k) {
+    const double t = static_cast<double>(k) * dt_;
+    R_WB_ = RotationFromQuaternion(&x_[state::kQuaternion]);
+    p_W_ = {x_[state::kPosition], x_[state::kPosition + 1], x_[state::kPosition + 2]};
+    const Vec3d v_W = R_WB_ * Vec3d{x_[state::kVelocity], x_[state::kVelocity + 1], x_[state::kVelocity + 2]};
     Vec3d mean_air_W;
     airwake::Domain domain = airwake::Domain::kMeasured;
-    const AirAtElements<double> air = sampler.Step(t, p_W, v_W, R_WB, x[state::kRotorSpeed], &x[state::kFlap], &mean_air_W, &domain);
-    result.least_measured_domain = std::max(result.least_measured_domain, domain);
+    air_ = sampler_.Step(t, p_W_, v_W, R_WB_, x_[state::kRotorSpeed], &x_[state::kFlap], &mean_air_W, &domain);
+    result_.least_measured_domain = std::max(result_.least_measured_domain, domain);
 
     // The reference in W, and the errors the pilot sees in the reference heading frame.
-    const pilot::ReferencePoint r = reference.At(t);
-    const ship::ShipPose frame_pose = frame.PoseAt(t);
-    const Vec3d ref_W = frame.Origin_W(t) + frame_pose.R_WS * r.p_S_m;
-    const Vec3d euler = Euler321FromQuaternion(&x[state::kQuaternion]);
-    const double heading_ref = frame.Yaw(t) + r.heading_rad;
-    if (piloted) {
+    reference_point_ = reference_.At(t);
+    const pilot::ReferencePoint& r = reference_point_;
+    const ship::ShipPose frame_pose = frame_.PoseAt(t);
+    ref_W_ = frame_.Origin_W(t) + frame_pose.R_WS * r.p_S_m;
+    euler_ = Euler321FromQuaternion(&x_[state::kQuaternion]);
+    heading_ref_ = frame_.Yaw(t) + r.heading_rad;
+    if (piloted_) {
       pilot::PilotInput<double> in;
-      in.position_error_m = ToHeadingFrame(heading_ref, ref_W - p_W);
-      in.velocity_mps = ToHeadingFrame(heading_ref, v_W - frame.PointVelocity_W(t, p_W, dt));
-      in.reference_velocity_mps = ToHeadingFrame(heading_ref, frame_pose.R_WS * r.v_S_mps);
-      in.reference_acceleration_mps2 = ToHeadingFrame(heading_ref, frame_pose.R_WS * r.a_S_mps2);
-      in.roll_rad = euler.x;
-      in.pitch_rad = euler.y;
-      in.heading_error_rad = WrapPi(heading_ref - euler.z);
-      in.rates_rad_s = {x[state::kRate], x[state::kRate + 1], x[state::kRate + 2]};
+      in.position_error_m = ToHeadingFrame(heading_ref_, ref_W_ - p_W_);
+      in.velocity_mps = ToHeadingFrame(heading_ref_, v_W - frame_.PointVelocity_W(t, p_W_, dt_));
+      in.reference_velocity_mps = ToHeadingFrame(heading_ref_, frame_pose.R_WS * r.v_S_mps);
+      in.reference_acceleration_mps2 = ToHeadingFrame(heading_ref_, frame_pose.R_WS * r.a_S_mps2);
+      in.roll_rad = euler_.x;
+      in.pitch_rad = euler_.y;
+      in.heading_error_rad = WrapPi(heading_ref_ - euler_.z);
+      in.rates_rad_s = {x_[state::kRate], x_[state::kRate + 1], x_[state::kRate + 2]};
       const Vec3d airspeed_W = mean_air_W - v_W;
       in.airspeed_mps = std::hypot(airspeed_W.x, airspeed_W.y);
-      sticks = pilot::ActPilot(*gains, pilot_trim, spec.human, in, pilot_state, dt);
-      u = BladeAnglesFromSticks(stick_map, sticks);
+      sticks_ = pilot::ActPilot(*gains_, pilot_trim_, spec_.human, in, pilot_state_, dt_);
+      u_ = BladeAnglesFromSticks(stick_map_, sticks_);
     }
+  }
 
-    // Loads at the start of the step (the first Runge-Kutta stage), then the step.
-    StateVector<double> x_next = x;
-    RotorcraftOutputs<double> loads;
-    if (k < steps) {
-      StepRungeKutta4(aircraft, x_next, u, air, dt, &loads);
-    } else {
-      StateVector<double> x_dot;
-      EvaluateRotorcraft(aircraft, x, u, air, x_dot, &loads);
-    }
-
+  /// Step k's metrics and history from the loads at its start (the first Runge-Kutta stage), then
+  /// the state after it (ignored after the last step, which is sampled but not flown).
+  void EndStep(std::size_t k, const StateVector<double>& x_next, const RotorcraftOutputs<double>& loads) {
+    const double t = static_cast<double>(k) * dt_;
     // Metrics and the time history, in the deck frame S.
-    const ship::ShipPose pose = sampler.Pose(t);
-    const Vec3d origin_W = sampler.ShipOrigin_W(t, pose);
+    const ship::ShipPose pose = sampler_.Pose(t);
+    const Vec3d origin_W = sampler_.ShipOrigin_W(t, pose);
     const frames::Rotation<double> R_SW = pose.R_WS.Transpose();
     MetricSample ms;
     ms.t_s = t;
-    ms.error_S_m = R_SW * (p_W - ref_W);
-    ms.heading_error_rad = WrapPi(euler.z - heading_ref);
-    ms.roll_rad = euler.x;
-    ms.pitch_rad = euler.y;
-    ms.sticks_pct = sticks;
+    ms.error_S_m = R_SW * (p_W_ - ref_W_);
+    ms.heading_error_rad = WrapPi(euler_.z - heading_ref_);
+    ms.roll_rad = euler_.x;
+    ms.pitch_rad = euler_.y;
+    ms.sticks_pct = sticks_;
     ms.thrust_n = loads.main_rotor_thrust_n;
     ms.hub_moment_nm = loads.main_rotor_hub_moment_nm;
     ms.power_w = loads.main_rotor_power_w;
-    for (int i = 0; i < 3; ++i) ms.flap_rad[i] = x[state::kFlap + i];
-    whole.Push(ms);
-    if (is_approach && r.holding) hold.Push(ms);
-    if (options.record_samples && k % spec.output_every == 0) {
+    for (int i = 0; i < 3; ++i) ms.flap_rad[i] = x_[state::kFlap + i];
+    whole_.Push(ms);
+    if (is_approach_ && reference_point_.holding) hold_.Push(ms);
+    if (options_.record_samples && k % spec_.output_every == 0) {
       TrialSample s;
       s.t_s = t;
-      s.p_S = R_SW * (p_W - origin_W);
-      s.euler_rad = euler;
+      s.p_S = R_SW * (p_W_ - origin_W);
+      s.euler_rad = euler_;
       for (int i = 0; i < 3; ++i) {
-        s.v_B[i] = x[state::kVelocity + i];
-        s.w_B[i] = x[state::kRate + i];
-        s.flap[i] = x[state::kFlap + i];
-        s.inflow[i] = x[state::kInflow + i];
+        s.v_B[i] = x_[state::kVelocity + i];
+        s.w_B[i] = x_[state::kRate + i];
+        s.flap[i] = x_[state::kFlap + i];
+        s.inflow[i] = x_[state::kInflow + i];
       }
-      s.omega = x[state::kRotorSpeed];
-      const Vec3d air_W[5] = {air.fuselage_W, air.horizontal_stabiliser_W, air.fin_W, air.tail_rotor_W, air.main_rotor_hub_W};
-      for (int e = 0; e < 5; ++e) s.air_B[e] = Air_B(R_WB, air_W[e]);
+      s.omega = x_[state::kRotorSpeed];
+      const Vec3d air_W[5] = {air_.fuselage_W, air_.horizontal_stabiliser_W, air_.fin_W, air_.tail_rotor_W, air_.main_rotor_hub_W};
+      for (int e = 0; e < 5; ++e) s.air_B[e] = Air_B(R_WB_, air_W[e]);
       s.loads = loads;
-      s.controls = u;
-      s.sticks_pct = sticks;
-      s.ref_S = R_SW * (ref_W - origin_W);
+      s.controls = u_;
+      s.sticks_pct = sticks_;
+      s.ref_S = R_SW * (ref_W_ - origin_W);
       s.err_S = ms.error_S_m;
       s.heading_error_rad = ms.heading_error_rad;
-      result.samples.push_back(s);
+      result_.samples.push_back(s);
     }
-    if (k == steps) break;
-    x = x_next;
-    if (const auto end = EndOfTrial(x, aircraft, sampler, wake.database().geometry, t + dt)) {
-      result.status = end->first;
-      result.reason = end->second;
-      break;
+    if (k == steps_) {
+      flying_ = false;
+      return;
+    }
+    x_ = x_next;
+    if (const auto end = EndOfTrial(x_, aircraft_, sampler_, wake_.database().geometry, t + dt_)) {
+      result_.status = end->first;
+      result_.reason = end->second;
+      flying_ = false;
     }
   }
-  result.metrics = whole.Finish();
-  if (!hold.empty()) result.hold_metrics = hold.Finish();
-  return result;
+
+  TrialResult Finish() {
+    if (result_.status != TrialStatus::kNotTrimmed) {
+      result_.metrics = whole_.Finish();
+      if (!hold_.empty()) result_.hold_metrics = hold_.Finish();
+    }
+    return std::move(result_);
+  }
+
+ private:
+  // The reference: the manoeuvre, or (a trial without one) the start point held at the start heading.
+  static pilot::Manoeuvre ReferenceManoeuvre(const TrialSpec& spec) {
+    if (spec.has_manoeuvre) return spec.manoeuvre;
+    pilot::Manoeuvre m;
+    m.spot_S_m = spec.start_S_m;
+    m.heading_rad = units::DegToRad(spec.heading_deg);
+    return m;
+  }
+
+  const TrialSpec& spec_;
+  const airwake::AirwakeModel& wake_;
+  const Aircraft& aircraft_;
+  const TrialOptions options_;
+  AirSampler sampler_;
+  const pilot::ReferenceTrajectory reference_;
+  const ReferenceFrame frame_;
+  TrialResult result_;
+  bool flying_ = true, piloted_ = false, is_approach_ = false;
+  double dt_ = 0;
+  std::size_t steps_ = 0;
+  std::optional<fits::PilotDesign> design_;
+  const pilot::PilotGainSchedule* gains_ = nullptr;
+  StickMap stick_map_;
+  pilot::PilotTrim pilot_trim_;
+  pilot::PilotState<double> pilot_state_;
+  MetricsAccumulator whole_, hold_;
+  StateVector<double> x_{};
+  ControlVector<double> u_{};
+  std::array<double, kStickCount> sticks_{};
+  // The current step's, from BeginStep to EndStep.
+  AirAtElements<double> air_;
+  frames::Rotation<double> R_WB_;
+  Vec3d p_W_, ref_W_, euler_;
+  double heading_ref_ = 0;
+  pilot::ReferencePoint reference_point_;
+};
+
+}  // namespace
+
+std::vector<TrialResult> RunTrialBatch(std::span<const TrialSpec> specs, const airwake::AirwakeModel& wake, const Aircraft& aircraft,
+                                       const TrialOptions& options) {
+  DECKWAKE_DEMAND(!specs.empty());
+  std::vector<std::unique_ptr<TrialLane>> lanes;
+  lanes.reserve(specs.size());
+  for (const TrialSpec& spec : specs) {
+    DECKWAKE_DEMAND_MSG(spec.time_step_s == specs[0].time_step_s, "a batch's trials share their time step");
+    lanes.push_back(std::make_unique<TrialLane>(spec, wake, aircraft, options));
+  }
+  kernels::RotorcraftBatch batch = kernels::MakeRotorcraftBatch(lanes.size(), kernels::RotorcraftBatchWidth());
+  std::size_t steps = 0;
+  for (const auto& lane : lanes) steps = std::max(steps, lane->steps());
+  for (std::size_t k = 0; k <= steps; ++k) {
+    bool any = false;
+    // Each lane's wake and pilot; a lane that has ended keeps its last values (it idles to the end
+    // of the batch, counted as cost like the padding).
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      TrialLane& lane = *lanes[l];
+      if (lane.flying()) {
+        lane.BeginStep(k);
+        any = true;
+      }
+      kernels::SetTrialState(batch, l, lane.state());
+      kernels::SetTrialControls(batch, l, lane.controls());
+      kernels::SetTrialAir(batch, l, lane.air());
+    }
+    if (!any) break;
+    kernels::PadRotorcraftBatch(batch);
+    kernels::AdvanceRotorcraftBatch(aircraft, batch, specs[0].time_step_s, 1, /*scalar=*/false);
+    for (std::size_t l = 0; l < lanes.size(); ++l)
+      if (lanes[l]->flying()) lanes[l]->EndStep(k, kernels::TrialState(batch, l), kernels::TrialLoads(batch, l));
+  }
+  std::vector<TrialResult> results;
+  results.reserve(lanes.size());
+  for (auto& lane : lanes) results.push_back(lane->Finish());
+  return results;
+}
+
+TrialResult RunTrial(const TrialSpec& spec, const airwake::AirwakeModel& wake, const Aircraft& aircraft, const TrialOptions& options) {
+  return std::move(RunTrialBatch({&spec, 1}, wake, aircraft, options).front());
 }
 
 }  // namespace deckwake::trial

@@ -7,6 +7,7 @@
 // trial's metrics (trial_metrics.h) are computed in both cases, so that the two compare directly.
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,15 @@ struct TrialOptions {
 fits::TrimResult TrimInAirwake(const TrialSpec& spec, const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft,
                                fits::FlightCondition* condition = nullptr);
 
+/// Flies several trials in lock-step, their model steps together in one batch of the rotorcraft
+/// kernel (kernels/rotorcraft_batch.h: the build's SIMD pack, lanes = trials) and everything else
+/// (wake sampling, pilot, metrics, history) per trial. A lane gives every trial the same numbers bit
+/// for bit whatever the batch's size and company, so each result equals the trial flown alone. The
+/// specs share their time step.
+std::vector<TrialResult> RunTrialBatch(std::span<const TrialSpec> specs, const airwake::AirwakeModel& wake,
+                                       const rotorcraft::Aircraft& aircraft, const TrialOptions& options = {});
+
+/// One trial: a batch of one (the same kernel and lane code as a study's batches).
 TrialResult RunTrial(const TrialSpec& spec, const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft,
                      const TrialOptions& options = {});
 

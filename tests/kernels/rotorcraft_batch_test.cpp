@@ -95,8 +95,15 @@ TEST_F(RotorcraftBatchTest, EachLaneIsTheTrialCodesStepAndDoesNotDependOnItsBatc
       ASSERT_EQ(Bits(batch.state[i * batch.lanes + l]), Bits(alone.state[i * alone.lanes])) << "lane " << l << " state " << i;
       ASSERT_EQ(Bits(batch.state[i * batch.lanes + l]), Bits(x[i])) << "lane " << l << " state " << i;
     }
-    EXPECT_EQ(Bits(batch.loads[0 * batch.lanes + l]), Bits(loads.main_rotor_thrust_n));
-    EXPECT_EQ(Bits(batch.loads[2 * batch.lanes + l]), Bits(loads.main_rotor_power_w));
+    const rotorcraft::RotorcraftOutputs<double> kept = kernels::TrialLoads(batch, l);
+    EXPECT_EQ(Bits(kept.main_rotor_thrust_n), Bits(loads.main_rotor_thrust_n));
+    EXPECT_EQ(Bits(kept.main_rotor_power_w), Bits(loads.main_rotor_power_w));
+    EXPECT_EQ(Bits(kept.main_rotor_hub_moment_nm), Bits(loads.main_rotor_hub_moment_nm));
+    EXPECT_EQ(Bits(kept.engine_torque_nm), Bits(loads.engine_torque_nm));
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(Bits(kept.main_rotor_force_B[c]), Bits(loads.main_rotor_force_B[c]));
+      EXPECT_EQ(Bits(kept.fin_force_B[c]), Bits(loads.fin_force_B[c]));
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 // Tests studies/study/study_runner.h and study_outputs.h on a small study (the Lynx's closed-loop
 // hover, 4 s, over wind-over-deck cells, one of them beyond the aircraft so that it cannot trim):
-// the tables are byte-identical for 1 and 2 threads; a trial's record is the one RunTrial gives
+// the tables are byte-identical for 1 and 2 threads and any batch size; a trial's record is the one RunTrial gives
 // for TrialOf's spec; the envelope's statistics and exceedances equal values recomputed from the
 // records, untrimmed trials counting as exceeding every limit; an unknown limit is refused.
 #include "studies/study/study_runner.h"
@@ -79,6 +79,15 @@ TEST_F(StudyRunnerTest, TablesAreTheSameForAnyThreadCount) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
   EXPECT_NE(csv.find("min_control_margin_pct_pedal"), std::string::npos);
   EXPECT_NE(csv.find("not_trimmed"), std::string::npos);
+}
+
+TEST_F(StudyRunnerTest, TablesAreTheSameForAnyBatchSize) {
+  // 12 trials in batches of 1, 5 (a short last batch) and the kernel's own width, on 2 threads.
+  const StudySpec s = Study();
+  const StudyContext c = Context(s);
+  const std::string csv = TrialsCsv(c, RunStudyTrials(c, 2, nullptr, 1));
+  EXPECT_EQ(csv, TrialsCsv(c, RunStudyTrials(c, 2, nullptr, 5)));
+  EXPECT_EQ(csv, TrialsCsv(c, RunStudyTrials(c, 2, nullptr, StudyBatchSize())));
 }
 
 TEST_F(StudyRunnerTest, ATrialsRecordIsItsOwnTrialFlownAlone) {

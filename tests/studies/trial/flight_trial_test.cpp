@@ -361,6 +361,69 @@ TEST_F(FlightTrialTest, TheReferenceFollowsTheDeckOnlyWhenAskedTo) {
   EXPECT_GT(sway[0], 0.5 * 4.5 * std::sin(5 * 3.141592653589793 / 180));
 }
 
+TEST_F(FlightTrialTest, ABatchGivesEveryTrialTheResultItHasFlownAlone) {
+  // Eleven trials (not a multiple of any pack width) flown as one batch: piloted multi-element and
+  // mass-point hovers with turbulence, different seeds and durations, one that cannot trim and one
+  // that ends early on the deck. Each trial's history, status and metrics equal its flight alone,
+  // bit for bit.
+  const airwake::AirwakeModel wake(*db_);
+  std::vector<TrialSpec> specs;
+  for (int i = 0; i < 9; ++i) {
+    TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+    s.coupling = i % 2 ? Coupling::kMultiElement : Coupling::kMassPoint;
+    s.seed = 100 + static_cast<std::uint64_t>(i);
+    s.turbulence_terms = 32;
+    s.duration_s = 1.0 + 0.25 * i;
+    specs.push_back(s);
+  }
+  TrialSpec untrimmable = Spec(Coupling::kMassPoint);
+  untrimmable.start_S_m = {-300, 0, -30};
+  untrimmable.speed_kt = 200;
+  specs.insert(specs.begin() + 3, untrimmable);
+  TrialSpec onto_deck = Spec(Coupling::kMassPoint);
+  onto_deck.turbulence = false;
+  onto_deck.start_S_m = {-10, 0, -3};
+  onto_deck.climb_deg = -45;
+  onto_deck.speed_kt = 5;
+  onto_deck.duration_s = 10;
+  specs.insert(specs.begin() + 6, onto_deck);
+  const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(*aircraft_).schedule;
+  TrialOptions options;
+  options.gains = &gains;
+  const std::vector<TrialResult> batch = RunTrialBatch(specs, wake, *aircraft_, options);
+  ASSERT_EQ(batch.size(), 11u);
+  EXPECT_EQ(batch[3].status, TrialStatus::kNotTrimmed);
+  EXPECT_EQ(batch[6].status, TrialStatus::kDeckContact);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const TrialResult alone = RunTrial(specs[i], wake, *aircraft_, options);
+    const TrialResult& b = batch[i];
+    EXPECT_EQ(b.status, alone.status) << i;
+    EXPECT_EQ(b.reason, alone.reason) << i;
+    ASSERT_EQ(b.samples.size(), alone.samples.size()) << i;
+    for (std::size_t k = 0; k < b.samples.size(); ++k) {
+      const TrialSample &x = b.samples[k], &y = alone.samples[k];
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(x.p_S[c], y.p_S[c]) << "trial " << i << " sample " << k;
+        ASSERT_EQ(x.euler_rad[c], y.euler_rad[c]) << "trial " << i << " sample " << k;
+        ASSERT_EQ(x.air_B[4][c], y.air_B[4][c]) << "trial " << i << " sample " << k;
+        ASSERT_EQ(x.loads.main_rotor_force_B[c], y.loads.main_rotor_force_B[c]) << "trial " << i << " sample " << k;
+      }
+      ASSERT_EQ(x.loads.main_rotor_power_w, y.loads.main_rotor_power_w) << "trial " << i << " sample " << k;
+      ASSERT_EQ(x.controls, y.controls) << "trial " << i << " sample " << k;
+    }
+    ASSERT_EQ(b.metrics.has_value(), alone.metrics.has_value()) << i;
+    if (b.metrics) {
+      EXPECT_EQ(b.metrics->duration_s, alone.metrics->duration_s) << i;
+      EXPECT_EQ(b.metrics->rms_position_error_m, alone.metrics->rms_position_error_m) << i;
+      EXPECT_EQ(b.metrics->max_main_rotor_power_kw, alone.metrics->max_main_rotor_power_kw) << i;
+      EXPECT_EQ(b.metrics->rms_control_rate_pct_per_s, alone.metrics->rms_control_rate_pct_per_s) << i;
+      EXPECT_EQ(b.metrics->stabilisation_band_rms_pct, alone.metrics->stabilisation_band_rms_pct) << i;
+    }
+  }
+  // The trials differ from each other (the comparison is not between copies of one flight).
+  EXPECT_NE(batch[0].metrics->rms_position_error_m, batch[2].metrics->rms_position_error_m);
+}
+
 TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   const airwake::AirwakeModel wake(*db_);
   // Not trimmable: 200 kt is beyond the Lynx's power; the trial is not flown, not a command error.
