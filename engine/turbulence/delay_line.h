@@ -40,6 +40,8 @@ class DelayLine {
   }
 
   std::size_t capacity() const { return capacity_; }
+  /// [bytes] the history's heap memory.
+  std::size_t HeapBytes() const { return data_.capacity() * sizeof(double); }
 
  private:
   // The sample `back` steps before the newest.

@@ -96,4 +96,10 @@ void CosineSynthesizer::Step(std::span<double> out) {
   if (step_ % options_.resync_interval == 0) Resync();
 }
 
+std::size_t CosineSynthesizer::HeapBytes() const {
+  std::size_t doubles = amplitude_.capacity() + cos_state_.capacity() + sin_state_.capacity() + cos_step_.capacity() + sin_step_.capacity();
+  for (const TermLayout& l : layouts_) doubles += l.frequency_hz.capacity() + l.bandwidth_hz.capacity() + l.phase_rad.capacity();
+  return doubles * sizeof(double) + layouts_.capacity() * sizeof(TermLayout);
+}
+
 }  // namespace deckwake::turbulence

@@ -63,6 +63,9 @@ class CosineSynthesizer {
   /// Values of every channel at the current step into `out` (channel_count values), then advances.
   void Step(std::span<double> out);
 
+  /// [bytes] the heap memory the synthesiser holds (its layouts, amplitudes and phasors).
+  std::size_t HeapBytes() const;
+
  private:
   void Resync();
 

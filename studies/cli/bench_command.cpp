@@ -1,9 +1,14 @@
-// `deckwake bench [--json] --aircraft FILE [--quadrature RULE:AZxRAD] [--trials N] [--steps S]`: this machine's throughput of
-// the batched rotorcraft kernel (kernels/rotorcraft_batch.h), in trial-steps per second on one core,
-// for its scalar reference build and its SIMD path, mass-point and multi-element air, with the lane
-// width, the rotor quadrature and the bytes each trial holds in the batch. The two paths must agree
-// bit for bit (checked here on every lane; the command fails otherwise). Wall-clock timing of whole
-// runs, best of three: a benchmark, never a test (the numbers depend on the machine and its load).
+// `deckwake bench --trial FILE [--quadrature RULE:AxR] [--trials N] [--steps S] [--json]`: this
+// machine's throughput on one core, in trial-steps per second, for the scalar reference build of the
+// kernel and its SIMD path (kernels/rotorcraft_batch.h), two ways:
+//  - closed loop: the trial file flown as N trials (seeds seed .. seed + N - 1) in batches of one
+//    pack width through trial::RunTrialBatch, the way the study runner flies them: wake sampling and
+//    turbulence at the trial's coupling and term count, the pilot, the model step, the metrics; once
+//    at the file's coupling and once mass-point; the trims timed apart (a run of no steps);
+//  - model only: the rotorcraft model's RK4 steps in the batch, mass-point and multi-element air.
+// With the lane width, the rotor quadrature and the bytes each trial holds. The two builds must agree
+// bit for bit (the kernel's state, and every closed-loop trial's metrics; the command fails
+// otherwise). Wall-clock timing of whole runs, best of three: a benchmark, never a test.
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -16,14 +21,18 @@
 #include "engine/rotorcraft/aircraft_io.h"
 #include "engine/rotorcraft/main_rotor.h"
 #include "fits/trim.h"
+#include "engine/airwake/database_io.h"
 #include "kernels/rotorcraft_batch.h"
+#include "studies/trial/flight_trial.h"
+#include "studies/trial/trial_spec.h"
+#include "fits/pilot_gain_synthesis.h"
 #include "studies/cli/commands.h"
 
 namespace deckwake::cli {
 namespace {
 
 struct BenchOptions {
-  std::string aircraft;
+  std::string trial;
   bool json = false;
   std::string quadrature;  ///< "gauss:8x5": overrides the aircraft file's main-rotor quadrature
   int trials = 64;
@@ -104,24 +113,123 @@ bool BitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// The trial flown as `trials` trials (seed + i, trial id i) of `steps` steps, in batches of the pack
+// width, as the study runner flies them: seconds for the whole, best of three.
+struct ClosedLoop {
+  double seconds = 1e300;
+  std::vector<trial::TrialResult> results;
+};
+ClosedLoop FlyClosedLoop(const trial::TrialSpec& base, const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft,
+                         const pilot::PilotGainSchedule* gains, int trials, int steps, bool scalar) {
+  trial::TrialSpec spec = base;
+  spec.duration_s = steps * spec.time_step_s;
+  std::vector<trial::TrialSpec> specs(static_cast<std::size_t>(trials), spec);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    specs[i].seed = base.seed + i;
+    specs[i].trial_id = i;
+  }
+  trial::TrialOptions options;
+  options.record_samples = false;
+  options.gains = gains;
+  options.scalar_kernel = scalar;
+  const std::size_t width = static_cast<std::size_t>(kernels::RotorcraftBatchWidth());
+  ClosedLoop c;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    std::vector<trial::TrialResult> results;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t first = 0; first < specs.size(); first += width) {
+      const std::span<const trial::TrialSpec> batch(specs.data() + first, std::min(width, specs.size() - first));
+      for (trial::TrialResult& r : trial::RunTrialBatch(batch, wake, aircraft, options)) results.push_back(std::move(r));
+    }
+    c.seconds = std::min(c.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    c.results = std::move(results);
+  }
+  return c;
+}
+
+bool SameMetrics(const std::vector<trial::TrialResult>& a, const std::vector<trial::TrialResult>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].status != b[i].status || a[i].metrics.has_value() != b[i].metrics.has_value()) return false;
+    if (!a[i].metrics) continue;
+    const trial::TrialMetrics &x = *a[i].metrics, &y = *b[i].metrics;
+    const double xs[] = {x.rms_position_error_m, x.max_position_error_m, x.max_abs_roll_deg, x.max_main_rotor_power_kw, x.max_hub_moment_nm,
+                         x.rms_control_rate_pct_per_s[0], x.rms_control_rate_pct_per_s[3], x.stabilisation_band_rms_pct[2]};
+    const double ys[] = {y.rms_position_error_m, y.max_position_error_m, y.max_abs_roll_deg, y.max_main_rotor_power_kw, y.max_hub_moment_nm,
+                         y.rms_control_rate_pct_per_s[0], y.rms_control_rate_pct_per_s[3], y.stabilisation_band_rms_pct[2]};
+    if (std::memcmp(xs, ys, sizeof(xs)) != 0) return false;
+  }
+  return true;
+}
+
+// One coupling's closed-loop numbers: per trial-step without the trims, the trims per trial, memory.
+nlohmann::ordered_json ClosedLoopCase(const trial::TrialSpec& spec, const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft,
+                                      const pilot::PilotGainSchedule* gains, const BenchOptions& o, bool& identical) {
+  nlohmann::ordered_json c;
+  c["coupling"] = spec.coupling == trial::Coupling::kMultiElement ? "multi-element" : "mass-point";
+  c["turbulence_terms"] = spec.turbulence ? spec.turbulence_terms : 0;
+  const ClosedLoop trims = FlyClosedLoop(spec, wake, aircraft, gains, o.trials, 0, false);
+  const ClosedLoop scalar = FlyClosedLoop(spec, wake, aircraft, gains, o.trials, o.steps, true);
+  const ClosedLoop packed = FlyClosedLoop(spec, wake, aircraft, gains, o.trials, o.steps, false);
+  const bool same = SameMetrics(scalar.results, packed.results);
+  identical = identical && same;
+  std::size_t completed = 0, bytes = 0;
+  bool counted = true;
+  for (const trial::TrialResult& r : packed.results) {
+    completed += r.status == trial::TrialStatus::kCompleted;
+    if (r.working_bytes) bytes = std::max(bytes, *r.working_bytes);
+    else counted = false;
+  }
+  // Steps flown beyond the trim's: a run of n steps flies steps 0..n (n + 1 wake samples, n model steps).
+  const double trial_steps = static_cast<double>(o.trials) * o.steps;
+  const double scalar_s = std::max(scalar.seconds - trims.seconds, 1e-9), packed_s = std::max(packed.seconds - trims.seconds, 1e-9);
+  c["trials_completed"] = completed;
+  c["trim_and_setup_ms_per_trial"] = 1e3 * trims.seconds / o.trials;
+  c["scalar_trial_steps_per_s"] = trial_steps / scalar_s;
+  c["simd_trial_steps_per_s"] = trial_steps / packed_s;
+  c["simd_over_scalar"] = scalar_s / packed_s;
+  c["scalar_us_per_trial_step"] = 1e6 * scalar_s / trial_steps;
+  c["simd_us_per_trial_step"] = 1e6 * packed_s / trial_steps;
+  if (counted) c["bytes_per_trial"] = bytes;
+  else c["bytes_per_trial"] = nullptr;
+  c["metrics_bit_identical"] = same;
+  return c;
+}
+
 int RunBench(const BenchOptions& o) {
   if (o.trials < 1) throw InputError("--trials", std::to_string(o.trials), "must be >= 1");
   if (o.steps < 1) throw InputError("--steps", std::to_string(o.steps), "must be >= 1");
-  rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(o.aircraft);
+  const trial::TrialSpec spec = trial::LoadTrialSpec(o.trial);
+  rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(spec.aircraft);
   if (!o.quadrature.empty()) OverrideQuadrature(o.quadrature, aircraft.main_rotor);
+  const airwake::ShipDatabase db = airwake::LoadShipDatabase(spec.ship_database);
+  const airwake::AirwakeModel wake(db);
+  std::optional<fits::PilotDesign> design;
+  if (spec.pilot == trial::PilotType::kMultiLoop) design.emplace(fits::SynthesizePilotGains(aircraft, spec.pilot_design));
+  const pilot::PilotGainSchedule* gains = design ? &design->schedule : nullptr;
+
   const int width = kernels::RotorcraftBatchWidth();
   nlohmann::ordered_json j;
+  j["trial_file"] = o.trial;
   j["aircraft"] = aircraft.name;
   j["isa"] = kernels::KernelInstructionSet();
   j["lanes"] = width;
   j["trials"] = o.trials;
   j["padded_lanes"] = kernels::MakeRotorcraftBatch(static_cast<std::size_t>(o.trials), width).lanes;
   j["steps"] = o.steps;
-  j["time_step_s"] = 0.01;
+  j["time_step_s"] = spec.time_step_s;
   j["rotor_quadrature"] = rotorcraft::RotorQuadratureName(aircraft.main_rotor.quadrature);
-  j["bytes_per_trial"] = kernels::RotorcraftBatch::BytesPerLane();
-  j["scope"] = "rotorcraft model + RK4 + first-stage loads; wake sampling, pilot and metrics not in the kernel yet";
   bool identical = true;
+  trial::TrialSpec mass_point = spec;
+  mass_point.coupling = trial::Coupling::kMassPoint;
+  if (mass_point.phase == trial::TurbulencePhase::kConvected) mass_point.phase = trial::TurbulencePhase::kIdentical;
+  nlohmann::ordered_json loop = nlohmann::ordered_json::array();
+  loop.push_back(ClosedLoopCase(spec, wake, aircraft, gains, o, identical));
+  if (spec.coupling == trial::Coupling::kMultiElement) loop.push_back(ClosedLoopCase(mass_point, wake, aircraft, gains, o, identical));
+  j["closed_loop"] = loop;
+
+  nlohmann::ordered_json model;
+  model["bytes_per_lane"] = kernels::RotorcraftBatch::BytesPerLane();
   for (const bool multi : {false, true}) {
     const kernels::RotorcraftBatch start = TrimmedBatch(aircraft, o.trials, width, multi);
     const Timing scalar = TimeBatch(aircraft, start, o.steps, true), packed = TimeBatch(aircraft, start, o.steps, false);
@@ -134,18 +242,28 @@ int RunBench(const BenchOptions& o) {
     c["scalar_us_per_trial_step"] = 1e6 / scalar.trial_steps_per_s;
     c["simd_us_per_trial_step"] = 1e6 / packed.trial_steps_per_s;
     c["bit_identical"] = same;
-    j[multi ? "multi_element" : "mass_point"] = c;
+    model[multi ? "multi_element_air" : "mass_point_air"] = c;
   }
+  j["model_only"] = model;
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("deckwake bench: %s, %s SIMD (%d lanes), %d trials (%d lanes padded), %d steps of 0.01 s, rotor %s, %zu bytes per trial\n",
-                aircraft.name.c_str(), kernels::KernelInstructionSet(), width, o.trials, j["padded_lanes"].get<int>(), o.steps,
-                j["rotor_quadrature"].get<std::string>().c_str(), kernels::RotorcraftBatch::BytesPerLane());
-    std::printf("  scope: %s\n", j["scope"].get<std::string>().c_str());
-    for (const char* k : {"mass_point", "multi_element"}) {
-      const auto& c = j[k];
-      std::printf("  %-13s scalar %9.0f trial-steps/s (%6.2f us)  SIMD %9.0f trial-steps/s (%6.2f us)  x%.2f  %s\n", k,
+    std::printf("deckwake bench: %s, %s SIMD (%d lanes), %d trials (%d lanes padded), %d steps of %g s, rotor %s\n", aircraft.name.c_str(),
+                kernels::KernelInstructionSet(), width, o.trials, j["padded_lanes"].get<int>(), o.steps, spec.time_step_s,
+                j["rotor_quadrature"].get<std::string>().c_str());
+    std::printf("  closed loop (%s: wake, turbulence, pilot, model, metrics; trims apart):\n", o.trial.c_str());
+    for (const auto& c : j["closed_loop"]) {
+      std::printf("  %-13s %3zu terms  scalar %8.0f trial-steps/s (%6.2f us)  SIMD %8.0f trial-steps/s (%6.2f us)  x%.2f  trim %.1f ms/trial  %s B/trial  %s\n",
+                  c["coupling"].get<std::string>().c_str(), c["turbulence_terms"].get<std::size_t>(), c["scalar_trial_steps_per_s"].get<double>(),
+                  c["scalar_us_per_trial_step"].get<double>(), c["simd_trial_steps_per_s"].get<double>(), c["simd_us_per_trial_step"].get<double>(),
+                  c["simd_over_scalar"].get<double>(), c["trim_and_setup_ms_per_trial"].get<double>(),
+                  c["bytes_per_trial"].is_null() ? "-" : std::to_string(c["bytes_per_trial"].get<std::size_t>()).c_str(),
+                  c["metrics_bit_identical"].get<bool>() ? "bit-identical" : "DIFFERENT");
+    }
+    std::printf("  model only (RK4 of the 11-DOF model, first-stage loads; %zu bytes per lane):\n", kernels::RotorcraftBatch::BytesPerLane());
+    for (const char* k : {"mass_point_air", "multi_element_air"}) {
+      const auto& c = j["model_only"][k];
+      std::printf("  %-17s scalar %9.0f trial-steps/s (%6.2f us)  SIMD %9.0f trial-steps/s (%6.2f us)  x%.2f  %s\n", k,
                   c["scalar_trial_steps_per_s"].get<double>(), c["scalar_us_per_trial_step"].get<double>(),
                   c["simd_trial_steps_per_s"].get<double>(), c["simd_us_per_trial_step"].get<double>(), c["simd_over_scalar"].get<double>(),
                   c["bit_identical"].get<bool>() ? "bit-identical" : "DIFFERENT");
@@ -162,11 +280,11 @@ int RunBench(const BenchOptions& o) {
 
 void AddBenchCommand(CLI::App& app, RunStep& run) {
   static BenchOptions o;
-  CLI::App* c = app.add_subcommand("bench", "Throughput of the batched rotorcraft kernel on this machine: scalar build and SIMD path");
-  c->add_option("--aircraft", o.aircraft, "Aircraft file (studies/aircraft/*.json)")->required();
+  CLI::App* c = app.add_subcommand("bench", "Throughput on this machine: closed-loop trials and the model kernel, scalar build and SIMD path");
+  c->add_option("--trial", o.trial, "Trial file flown closed loop (studies/flights/*.json); its aircraft for the model")->required();
   c->add_option("--quadrature", o.quadrature, "Main-rotor quadrature instead of the aircraft file's: gauss:8x5, midpoint:16x10");
-  c->add_option("--trials", o.trials, "Trials in the batch (padded to the lane width)")->capture_default_str();
-  c->add_option("--steps", o.steps, "RK4 steps of 0.01 s per timing")->capture_default_str();
+  c->add_option("--trials", o.trials, "Trials (in batches of the lane width; the model-only batch padded to it)")->capture_default_str();
+  c->add_option("--steps", o.steps, "Steps per trial per timing")->capture_default_str();
   c->add_flag("--json", o.json, "Print JSON instead of text");
   c->callback([&run] { run = [] { return RunBench(o); }; });
 }

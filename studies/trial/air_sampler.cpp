@@ -158,6 +158,14 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
   }
 }
 
+std::optional<std::size_t> AirSampler::HeapBytes() const {
+  if (filters_) return std::nullopt;
+  std::size_t bytes = (psd_.capacity() + turbulence_.capacity()) * sizeof(double);
+  if (synth_) bytes += synth_->HeapBytes();
+  if (history_) bytes += history_->HeapBytes();
+  return bytes;
+}
+
 bool AirSampler::SpectrumDue(int p, const SampledMean& m) {
   return refresh_[static_cast<std::size_t>(p)].Due(wake_.database().grid, m.p_S[p], m.t_s);
 }

@@ -49,6 +49,10 @@ class AirSampler {
                                          double omega, const double flap[3], Vec3d* mean_air_W = nullptr,
                                          airwake::Domain* domain = nullptr);
 
+  /// [bytes] the heap memory the sampler holds for its trial (synthesiser, delay line, work arrays);
+  /// empty with filter turbulence (its processes are allocated as the trial meets them).
+  std::optional<std::size_t> HeapBytes() const;
+
   /// The cosine synthesiser (null with filters or without turbulence): its amplitudes, for tests.
   const turbulence::CosineSynthesizer* synthesizer() const { return synth_ ? &*synth_ : nullptr; }
 

@@ -267,6 +267,8 @@ class TrialLane {
   }
 
   TrialResult Finish() {
+    if (const std::optional<std::size_t> heap = sampler_.HeapBytes())
+      result_.working_bytes = sizeof(TrialLane) + *heap + kernels::RotorcraftBatch::BytesPerLane();
     if (result_.status != TrialStatus::kNotTrimmed) {
       result_.metrics = whole_.Finish();
       if (!hold_.empty()) result_.hold_metrics = hold_.Finish();
@@ -342,7 +344,7 @@ std::vector<TrialResult> RunTrialBatch(std::span<const TrialSpec> specs, const a
     }
     if (!any) break;
     kernels::PadRotorcraftBatch(batch);
-    kernels::AdvanceRotorcraftBatch(aircraft, batch, specs[0].time_step_s, 1, /*scalar=*/false);
+    kernels::AdvanceRotorcraftBatch(aircraft, batch, specs[0].time_step_s, 1, options.scalar_kernel);
     for (std::size_t l = 0; l < lanes.size(); ++l)
       if (lanes[l]->flying()) lanes[l]->EndStep(k, kernels::TrialState(batch, l), kernels::TrialLoads(batch, l));
   }

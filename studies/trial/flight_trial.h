@@ -45,6 +45,10 @@ struct TrialResult {
   /// The least measured answer of the wake the CG met (measured < interpolated < extrapolated <
   /// boundary_layer_only); measured when nothing was flown.
   airwake::Domain least_measured_domain = airwake::Domain::kMeasured;
+  /// [bytes] what the trial held while it flew, its recorded history aside: its lane of the kernel's
+  /// batch, its own state (pilot, metrics, reference) and its wake sampler's heap (synthesiser,
+  /// delay line); empty with filter turbulence (not counted).
+  std::optional<std::size_t> working_bytes;
 };
 
 struct TrialOptions {
@@ -52,6 +56,9 @@ struct TrialOptions {
   /// The multi-loop pilot's gains; when null they are synthesised for the aircraft from the spec's
   /// design targets (fits/pilot_gain_synthesis.h).
   const pilot::PilotGainSchedule* gains = nullptr;
+  /// Run the kernel's scalar reference build instead of its SIMD path (the benchmark's baseline; the
+  /// results are the same bit for bit).
+  bool scalar_kernel = false;
 };
 
 /// The trim at the spec's start point in the frozen mean air-wake (the first step of a trial);

@@ -398,5 +398,33 @@ TEST(DeckwakeCli, FlyReportsAnUntrimmableTrialAsItsStatus) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1);
 }
 
+// `deckwake bench` on a short run: the closed-loop trials and the model kernel, scalar and SIMD,
+// agree bit for bit; it names the lane width, the quadrature asked for, the bytes per trial (under
+// 64 KB for the shipped multi-element hover); a malformed quadrature is refused. Its timings are
+// not checked (a benchmark, not a test).
+TEST(DeckwakeCli, BenchAgreesBitForBitAndStatesWhatItRan) {
+  const std::string trial = std::string(DECKWAKE_SOURCE_DIR) + "/studies/flights/lynx_hover_default_wake.json";
+  const Result r = RunDeckwake("bench --trial " + trial + " --trials 3 --steps 20 --quadrature gauss:8x5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["rotor_quadrature"], "gauss 8 x 5");
+  EXPECT_GE(j["lanes"].get<int>(), 1);
+  ASSERT_EQ(j["closed_loop"].size(), 2u);  // the file's multi-element coupling, then mass-point
+  EXPECT_EQ(j["closed_loop"][0]["coupling"], "multi-element");
+  EXPECT_EQ(j["closed_loop"][1]["coupling"], "mass-point");
+  for (const auto& c : j["closed_loop"]) {
+    EXPECT_TRUE(c["metrics_bit_identical"].get<bool>());
+    EXPECT_EQ(c["trials_completed"], 3);
+    EXPECT_EQ(c["turbulence_terms"], 128);
+    EXPECT_GT(c["bytes_per_trial"].get<double>(), 1000);
+    EXPECT_LT(c["bytes_per_trial"].get<double>(), 65536);
+    EXPECT_GT(c["simd_trial_steps_per_s"].get<double>(), 0);
+  }
+  EXPECT_TRUE(j["model_only"]["multi_element_air"]["bit_identical"].get<bool>());
+  const Result bad = RunDeckwake("bench --trial " + trial + " --quadrature gauss:8y5");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--quadrature"), std::string::npos) << bad.output;
+}
+
 }  // namespace
 }  // namespace deckwake
