@@ -36,6 +36,16 @@ else()
   message(WARNING "slurmctld not found: the Slurm job-array test is not built (.ci/install-packages installs slurm-wlm)")
 endif()
 
+# The MPI study runner under a real mpirun (Debian's OpenMPI, installed by .ci/install-packages).
+find_program(DECKWAKE_MPIRUN mpirun)
+if(DECKWAKE_MPI_BUILT AND DECKWAKE_MPIRUN)
+  add_test(NAME MpiRunMatchesThreadsAndResumesAfterSigkill
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_study_test.sh $<TARGET_FILE:deckwake> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(MpiRunMatchesThreadsAndResumesAfterSigkill PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+else()
+  message(WARNING "deckwake built without MPI or mpirun not found: the MPI study test is not built (.ci/install-packages installs OpenMPI)")
+endif()
+
 if(DECKWAKE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(deckwake_bench benchmarks/wake_query_benchmark.cpp benchmarks/rotorcraft_step_benchmark.cpp benchmarks/pilot_step_benchmark.cpp benchmarks/study_benchmark.cpp support/test_database.cpp support/temporary_directory.cpp support/test_aircraft.cpp)

@@ -2,12 +2,14 @@
 // (docs/study_format.md), checked before anything runs, then flown trial by trial on TBB threads.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <thread>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "engine/airwake/database_io.h"
@@ -15,6 +17,7 @@
 #include "engine/rotorcraft/aircraft_io.h"
 #include "reports/statistics.h"
 #include "studies/cli/commands.h"
+#include "studies/study/mpi_job.h"
 #include "studies/study/run_directory.h"
 #include "studies/study/run_report.h"
 #include "studies/study/study_spec.h"
@@ -34,7 +37,7 @@ struct LoadedStudy {
   airwake::ShipDatabase db;
   rotorcraft::Aircraft aircraft;
 };
-LoadedStudy Load(const std::string& path, bool quiet) {
+LoadedStudy Load(const std::string& path, bool quiet, bool warn = true) {
   LoadedStudy s{study::LoadStudySpec(path), {}, {}};
   s.db = airwake::LoadShipDatabase(s.spec.base.ship_database);
   s.aircraft = rotorcraft::LoadAircraft(s.spec.base.aircraft);
@@ -45,7 +48,7 @@ LoadedStudy Load(const std::string& path, bool quiet) {
                 s.aircraft.name.c_str(), s.db.name.c_str(), s.db.synthetic ? " [SYNTHETIC]" : "", cells, s.spec.trials_per_cell, trials,
                 static_cast<double>(trials) * steps);
   const std::size_t needed = reports::TrialsNeededToPass(s.spec.acceptable_risk, s.spec.confidence);
-  if (!s.spec.limits.empty() && s.spec.trials_per_cell < needed)
+  if (warn && !s.spec.limits.empty() && s.spec.trials_per_cell < needed)
     std::fprintf(stderr,
                  "deckwake: warning: %s: trials_per_cell %zu cannot give any cell a pass: with no exceedance the Wilson upper bound at "
                  "%g confidence falls below the acceptable risk %g only from %zu trials\n",
@@ -80,13 +83,18 @@ int RunCheck(const StudyOptions& o) {
 }
 
 int RunStudy(const StudyOptions& o) {
-  const LoadedStudy s = Load(o.study, o.quiet);
+  const int rank = study::MpiJob::Rank(), ranks = study::MpiJob::Size();
+  const bool quiet = o.quiet || rank != 0;  // under MPI rank 0 speaks for the job
+  const LoadedStudy s = Load(o.study, quiet, /*warn=*/rank == 0);
   study::CheckRunDirectory(o.out, o.force, s.spec, o.resume);
   const study::StudyFlight flight(s.spec, s.db, s.aircraft);
   const study::StudyContext& context = flight.context();
   study::RunInfo info;
   info.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  info.ranks = ranks;
   if (!o.shard.empty()) {
+    if (ranks > 1)
+      throw InputError("--shard", o.shard, "cannot be combined with an MPI job of several ranks: the ranks share the whole study");
     // K/N, 1 <= K <= N.
     const std::size_t slash = o.shard.find('/');
     char* end = nullptr;
@@ -103,12 +111,36 @@ int RunStudy(const StudyOptions& o) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> finished{false};
   std::thread progress;
-  if (!o.quiet) progress = std::thread([&] { ShowProgress(done, finished, mine, start); });
-  study::Journal journal(o.out, context, info, o.resume);
-  if (!o.quiet && o.resume) std::printf("  resuming: %zu trials already in the journal\n", journal.recovered().size());
-  const std::vector<study::TrialRow> records = study::RunStudyRows(context, info, o.threads, &done, &journal);
+  // Every rank has checked the directory before any writes to it; a fresh run starts without the
+  // journals of a run it replaces (rank 0 removes them before the ranks open theirs).
+  study::MpiJob::Barrier();
+  if (!o.resume && rank == 0) study::RemoveJournals(o.out);
+  study::MpiJob::Barrier();
+  study::Journal journal(o.out, context, info, o.resume, ranks > 1 ? "journal.rank-" + std::to_string(rank) : "journal");
+  // Every rank has read the journals before any appends to its own: all agree on the trials left.
+  study::MpiJob::Barrier();
+  if (!quiet && o.resume) std::printf("  resuming: %zu trials already in the journal\n", journal.recovered().size());
+  if (!quiet) progress = std::thread([&] { ShowProgress(done, finished, mine, start); });
+  std::vector<study::TrialRow> records;
+  if (ranks > 1) {
+    // Blocks of a few batches per thread: small enough to balance the ranks, large enough that a
+    // claim (one remote fetch-and-add on rank 0) costs nothing beside the block's trials.
+    study::MpiJob::SharedCounter counter;
+    study::BlockClaim claim{study::StudyBatchSize() * static_cast<std::size_t>(info.threads) * 2, [&counter] { return counter.Next(); }};
+    study::RunStudyRows(context, info, o.threads, &done, &journal, claim);
+    study::MpiJob::Barrier();  // every rank's journal is complete on disk (flushed by RunStudyRows)
+    if (rank == 0) {
+      records = study::ReadJournals(o.out, context, info);
+      std::sort(records.begin(), records.end(), [](const study::TrialRow& a, const study::TrialRow& b) { return a.id < b.id; });
+      if (records.size() != total)
+        throw std::logic_error("the ranks' journals hold " + std::to_string(records.size()) + " of " + std::to_string(total) + " trials");
+    }
+  } else {
+    records = study::RunStudyRows(context, info, o.threads, &done, &journal);
+  }
   finished = true;
   if (progress.joinable()) progress.join();
+  if (rank != 0) return 0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.wall_s = wall_s;
   study::WriteRunDirectory(o.out, context, records, info);
@@ -119,8 +151,10 @@ int RunStudy(const StudyOptions& o) {
   if (!o.quiet) {
     std::size_t completed = 0;
     for (const study::TrialRow& r : records) completed += r.status == trial::TrialStatus::kCompleted ? 1 : 0;
-    std::printf("  %zu trials in %.1f s on %d threads (%.1f trials/s), %zu completed; wrote %s/%s\n", records.size(), wall_s,
-                info.threads, static_cast<double>(records.size()) / wall_s, completed, o.out.c_str(),
+    const std::string where = ranks > 1 ? std::to_string(ranks) + " MPI ranks x " + std::to_string(info.threads) + " threads"
+                                        : std::to_string(info.threads) + " threads";
+    std::printf("  %zu trials in %.1f s on %s (%.1f trials/s), %zu completed; wrote %s/%s\n", records.size(), wall_s, where.c_str(),
+                static_cast<double>(records.size()) / wall_s, completed, o.out.c_str(),
                 info.shard_count > 1 ? "{manifest.json, trials.csv} (a shard: deckwake merge joins them)"
                                      : "{manifest.json, trials.csv, envelope.csv, envelope.json, worst_trial.csv, report.html}");
   }

@@ -19,6 +19,7 @@
 #include "studies/study/run_report.h"
 #include "studies/study/study_spec.h"
 #include "studies/trial/trial_spec.h"
+#include "engine/core/demand.h"
 #include "engine/core/input_error.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/json_file.h"
@@ -88,7 +89,8 @@ void CheckRunDirectory(const std::string& dir, bool force, const StudySpec& s, b
     if (fs::exists(run) && fs::exists(input) && fs::equivalent(run, input)) throw InputError("--out", dir, "is an input file");
   if (fs::exists(run) && !fs::is_directory(run)) throw InputError("--out", dir, "exists and is not a directory");
   if (resume && force) throw InputError("--resume", "", "and --force exclude each other: resume a run, or replace it");
-  if (resume && !fs::exists(run / "journal")) throw InputError("--resume", dir, "has no journal to resume (start the run without --resume)");
+  if (resume && JournalFiles(run.string()).empty())
+    throw InputError("--resume", dir, "has no journal to resume (start the run without --resume)");
   if (fs::exists(run) && !fs::is_empty(run) && !force && !resume)
     throw InputError("--out", dir, "already holds files: a run is never overwritten (pass --resume to continue it, --force to replace it)");
 }
@@ -104,38 +106,83 @@ std::string JournalHeader(const StudyContext& c, const RunInfo& info) {
 
 }  // namespace
 
-Journal::Journal(const std::string& dir, const StudyContext& c, const RunInfo& info, bool resume) : context_(c) {
-  fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "journal").string();
-  const std::string header = JournalHeader(c, info);
-  std::size_t keep = 0;  // bytes of the file that hold whole, valid records
-  if (resume) {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    if (!std::getline(in, line) || line != header)
-      throw InputError(path, "", "belongs to another study, other inputs, another build or another shard (" + line + "); it cannot be resumed");
-    keep = line.size() + 1;
-    std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
-    while (std::getline(in, line)) {
-      if (in.eof()) break;  // no newline: torn
-      const std::size_t space = line.find(' ');
-      if (space != 16 || Fnv1a64Hex(line.substr(17)) != line.substr(0, 16)) break;  // corrupt
-      TrialRow row;
-      try {
-        row = ParseTrialRow(line.substr(17), path, c);
-      } catch (const InputError&) {
-        break;
-      }
-      keep += line.size() + 1;
-      if (seen[row.id]) continue;
-      seen[row.id] = true;
-      recovered_.push_back(row);
+namespace {
+bool IsJournalFile(const std::string& name) { return name == "journal" || name.rfind("journal.rank-", 0) == 0; }
+}  // namespace
+
+std::vector<std::string> JournalFiles(const std::string& dir) {
+  std::vector<std::string> files;
+  if (!fs::is_directory(dir)) return files;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && IsJournalFile(e.path().filename().string())) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+namespace {
+
+// The whole, valid records of one journal file after its header, appended to `rows` (trials already
+// in `seen` skipped); returns the bytes those records and the header span (a torn or corrupt record
+// ends them). @throws InputError for a header that is not `header`.
+std::size_t RecoverJournalFile(const std::string& path, const std::string& header, const StudyContext& c, std::vector<bool>& seen,
+                               std::vector<TrialRow>& rows) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line != header)
+    throw InputError(path, "", "belongs to another study, other inputs, another build or another shard (" + line + "); it cannot be resumed");
+  std::size_t keep = line.size() + 1;
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // no newline: torn
+    const std::size_t space = line.find(' ');
+    if (space != 16 || Fnv1a64Hex(line.substr(17)) != line.substr(0, 16)) break;  // corrupt
+    TrialRow row;
+    try {
+      row = ParseTrialRow(line.substr(17), path, c);
+    } catch (const InputError&) {
+      break;
     }
-    fs::resize_file(path, keep);
+    keep += line.size() + 1;
+    if (seen[row.id]) continue;
+    seen[row.id] = true;
+    rows.push_back(row);
   }
+  return keep;
+}
+
+}  // namespace
+
+std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& c, const RunInfo& info) {
+  const std::string header = JournalHeader(c, info);
+  std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
+  std::vector<TrialRow> rows;
+  for (const std::string& path : JournalFiles(dir)) RecoverJournalFile(path, header, c, seen, rows);
+  return rows;
+}
+
+void RemoveJournals(const std::string& dir) {
+  for (const std::string& path : JournalFiles(dir)) fs::remove(path);
+}
+
+Journal::Journal(const std::string& dir, const StudyContext& c, const RunInfo& info, bool resume, const std::string& file_name)
+    : context_(c) {
+  DECKWAKE_DEMAND(IsJournalFile(file_name));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / file_name).string();
+  const std::string header = JournalHeader(c, info);
+  if (resume) {
+    // Every journal of the run (one per rank of an MPI run), this one's torn tail cut off.
+    std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
+    std::size_t keep = 0;
+    for (const std::string& file : JournalFiles(dir)) {
+      const std::size_t valid = RecoverJournalFile(file, header, c, seen, recovered_);
+      if (file == path) keep = valid;
+    }
+    if (fs::exists(path)) fs::resize_file(path, keep);
+  }
+  const bool fresh = !resume || !fs::exists(path);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (resume ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw InputError(path, "", "cannot be written");
-  if (!resume) {
+  if (fresh) {
     const std::string first = header + "\n";
     if (::write(fd_, first.data(), first.size()) != static_cast<ssize_t>(first.size())) throw InputError(path, "", "cannot be written");
   }
@@ -166,7 +213,8 @@ void Journal::Flush() {
   unflushed_ = 0;
 }
 
-std::vector<TrialRow> RunStudyRows(const StudyContext& c, const RunInfo& info, int threads, std::atomic<std::size_t>* done, Journal* journal) {
+std::vector<TrialRow> RunStudyRows(const StudyContext& c, const RunInfo& info, int threads, std::atomic<std::size_t>* done, Journal* journal,
+                                   const BlockClaim& claim) {
   const std::size_t n = c.cells.size() * c.study.trials_per_cell;
   std::vector<bool> flown(n, false);
   std::vector<TrialRow> rows;
@@ -181,16 +229,26 @@ std::vector<TrialRow> RunStudyRows(const StudyContext& c, const RunInfo& info, i
   for (std::size_t id = info.shard - 1; id < n; id += info.shard_count)
     if (!flown[id]) ids.push_back(id);
   std::vector<TrialRow> fresh(ids.size());
-  ForEachTrialBatch(ids, threads, StudyBatchSize(), [&](std::span<const std::uint64_t> batch, std::size_t first) {
-    std::vector<TrialRecord> records = RunStudyTrialBatch(c, batch);
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      fresh[first + i] = RowOf(c, batch[i], std::move(records[i]));
-      if (journal) journal->Append(fresh[first + i]);
-    }
-    if (done) done->fetch_add(batch.size(), std::memory_order_relaxed);
-  });
+  std::vector<char> mine(ids.size(), claim ? 0 : 1);  // char, not bool: threads write neighbouring slots
+  // Without a claim every id is this process's; with one (an MPI rank) the ids are cut into blocks
+  // of claim.block_size, and the process flies the blocks it claims until none is left.
+  const std::size_t block_size = claim ? claim.block_size : ids.size(), blocks = ids.empty() ? 0 : (ids.size() + block_size - 1) / block_size;
+  for (std::size_t b = claim ? claim.next() : 0; b < blocks; b = claim ? claim.next() : blocks) {
+    const std::size_t begin = b * block_size, count = std::min(block_size, ids.size() - begin);
+    ForEachTrialBatch(std::span<const std::uint64_t>(ids).subspan(begin, count), threads, StudyBatchSize(),
+                      [&](std::span<const std::uint64_t> batch, std::size_t first) {
+                        std::vector<TrialRecord> records = RunStudyTrialBatch(c, batch);
+                        for (std::size_t i = 0; i < batch.size(); ++i) {
+                          fresh[begin + first + i] = RowOf(c, batch[i], std::move(records[i]));
+                          mine[begin + first + i] = 1;
+                          if (journal) journal->Append(fresh[begin + first + i]);
+                        }
+                        if (done) done->fetch_add(batch.size(), std::memory_order_relaxed);
+                      });
+  }
   if (journal) journal->Flush();
-  rows.insert(rows.end(), fresh.begin(), fresh.end());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    if (mine[i]) rows.push_back(std::move(fresh[i]));
   std::sort(rows.begin(), rows.end(), [](const TrialRow& a, const TrialRow& b) { return a.id < b.id; });
   return rows;
 }
@@ -230,6 +288,7 @@ void WriteRunDirectory(const std::string& dir, const StudyContext& c, const std:
   for (const TrialRow& r : rows) ++counts[static_cast<int>(r.status)];
   for (int s = 0; s < 5; ++s) m["trials_by_status"][trial::kTrialStatusNames[s]] = counts[s];
   m["threads"] = info.threads;
+  if (info.ranks > 1) m["mpi_ranks"] = info.ranks;
   m["wall_time_s"] = info.wall_s;
   const double steps = std::floor(c.study.base.duration_s / c.study.base.time_step_s + 1e-9) + 1;
   m["trials_per_s"] = info.wall_s > 0 ? static_cast<double>(rows.size()) / info.wall_s : 0.0;

@@ -6,6 +6,7 @@
 // files are staged and then put in place together; an existing run is never overwritten without
 // --force, and a run directory may not be, or lie inside, an input.
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -30,16 +31,28 @@ struct RunInfo {
   double wall_s = 0;
   std::size_t shard = 1, shard_count = 1;  ///< this run's part: the trials with id mod shard_count = shard - 1
   std::vector<std::string> merged_from;    ///< the shard runs a merged run was made of
+  int ranks = 1;                           ///< MPI ranks that flew the run (threads each)
 };
 
-/// RUN/journal: one line per finished trial, "HASH ROW" (the trials.csv row and its FNV-1a 64-bit
+/// A run's journal files: RUN/journal, and RUN/journal.rank-R of each rank of an MPI run.
+std::vector<std::string> JournalFiles(const std::string& dir);
+/// Removes them (a fresh run; with MPI, rank 0 before the ranks open theirs).
+void RemoveJournals(const std::string& dir);
+/// Every trial row in the run's journal files (first record of an id kept, torn tails ignored).
+/// @throws InputError for a journal of another study, other inputs, another build or shard.
+std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& context, const RunInfo& info);
+
+/// RUN/journal (or RUN/journal.rank-R of an MPI rank): one line per finished trial, "HASH ROW" (the trials.csv row and its FNV-1a 64-bit
 /// hash), appended as trials finish and flushed to disk (fsync) every 32 trials and at the end. Its
 /// first line names the inputs' hashes, the build and the shard, so that a resume of another study,
 /// other inputs or another build is refused. Reopened for a resume, it yields the trials already
-/// flown; a torn or corrupt record (a crash mid-write) ends what is kept, and the file is cut there.
+/// flown, from every journal file of the run (so a run flown over MPI ranks resumes on threads, and
+/// the other way round); a torn or corrupt record (a crash mid-write) ends what is kept of a file,
+/// and this journal's own file is cut there.
 class Journal {
  public:
-  Journal(const std::string& dir, const StudyContext& context, const RunInfo& info, bool resume);
+  Journal(const std::string& dir, const StudyContext& context, const RunInfo& info, bool resume,
+          const std::string& file_name = "journal");
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
@@ -55,11 +68,20 @@ class Journal {
   std::vector<TrialRow> recovered_;
 };
 
+/// Blocks of work handed out over the processes of a job (an MPI run: studies/study/mpi_job.h):
+/// `next()` returns the next unclaimed block index of the whole job, counting up from 0.
+struct BlockClaim {
+  std::size_t block_size = 0;
+  std::function<std::size_t()> next;
+  explicit operator bool() const { return static_cast<bool>(next); }
+};
+
 /// The trials of `info`'s shard (every trial when shard_count is 1) not yet in `journal` (optional),
 /// flown on `threads` threads and appended to it; `done` (optional) counts them as they finish.
-/// Returns the shard's rows, the journal's included, in id order.
+/// With `claim`, only the blocks of those trials this process claims. Returns the rows it holds
+/// (the journal's recovered rows and those it flew), in id order.
 std::vector<TrialRow> RunStudyRows(const StudyContext& context, const RunInfo& info, int threads, std::atomic<std::size_t>* done,
-                                   Journal* journal = nullptr);
+                                   Journal* journal = nullptr, const BlockClaim& claim = {});
 
 /// Writes the run: a whole run gets manifest.json, trials.csv, envelope.csv and envelope.json; a
 /// shard (shard_count > 1) its manifest and its trials.csv rows, for `deckwake merge`.

@@ -29,7 +29,7 @@ using testing::RunDeckwake;
 TEST(DeckwakeCli, VersionPrintsVersionAndRevision) {
   const Result r = RunDeckwake("--version");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(deckwake \d+\.\d+\.\d+ \(git ([0-9a-f]{12}(-dirty)?|unknown), \w+ build, SIMD (avx512: 8|avx2: 4|sse2: 2|portable: 1) lanes\))"))) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(deckwake \d+\.\d+\.\d+ \(git ([0-9a-f]{12}(-dirty)?|unknown), \w+ build, SIMD (avx512: 8|avx2: 4|sse2: 2|portable: 1) lanes(, MPI)?\))"))) << r.output;
 }
 
 TEST(DeckwakeCli, ShippedDatabaseIsByteIdenticalToDbSynth) {
