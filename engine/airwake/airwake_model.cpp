@@ -125,6 +125,23 @@ void AirwakeModel::PsdComponent(const WakeState& state, const Vec3d& p_S, const 
   AccumulatePsd(state, p_S, stencil, pose, frequency_hz, out, component, component + 1);
 }
 
+namespace {
+
+// A synthesis frequency located on a configuration's frequency axis.
+struct Located {
+  std::size_t term;
+  AxisPosition position;
+};
+// Per-thread work arrays of AccumulatePsd: they grow to the largest term count once, then the
+// accumulation allocates nothing.
+struct PsdScratch {
+  std::vector<Located> located;
+  std::vector<double> sum;
+};
+thread_local PsdScratch scratch;
+
+}  // namespace
+
 void AirwakeModel::AccumulatePsd(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil,
                                  const ship::ShipPose& pose, std::span<const double> frequency_hz,
                                  const std::span<double> (&out)[3], int first_component, int end_component) const {
@@ -139,19 +156,44 @@ void AirwakeModel::AccumulatePsd(const WakeState& state, const Vec3d& p_S, const
     const double scale = weight * share * speed * v_c;
     const CellWeights& cell = stencil.cell[m];
     const std::vector<double>& f_axis = config.psd.frequency_hz;
+    // Strouhal similarity: the configuration's normalised PSD at the frequency of equal f L / V.
+    // Outside the tabulated band there is nothing measured, so nothing is added. The frequencies
+    // are located once for every component and node, walking up the axis while they increase (the
+    // synthesis frequencies do): the same cell and fraction as LocateOnAxis, without its search.
+    std::vector<Located>& located = scratch.located;
+    located.clear();
+    std::size_t walk = 0;
+    double previous = -1;
     for (std::size_t j = 0; j < frequency_hz.size(); ++j) {
-      // Strouhal similarity: the configuration's normalised PSD at the frequency of equal f L / V.
-      // Outside the tabulated band there is nothing measured, so nothing is added.
       const double f_c = frequency_hz[j] * v_c / speed;
       if (f_c < f_axis.front() || f_c > f_axis.back()) continue;
-      const AxisPosition pos = LocateOnAxis(f_axis, f_c);
-      for (int i = first_component; i < end_component; ++i) {
-        const double p = cell.Interpolate([&](std::size_t node) {
-          const double* row = config.psd.Row(node, i);
-          return row[pos.cell] + pos.fraction * (row[pos.cell + 1] - row[pos.cell]);
-        });
-        out[i][j] += scale * p;
+      if (f_c < previous) walk = 0;
+      previous = f_c;
+      AxisPosition pos;
+      if (!(f_c > f_axis.front())) {
+        pos = {0, 0.0};
+      } else if (f_c >= f_axis.back()) {
+        pos = {f_axis.size() - 2, 1.0};
+      } else {
+        while (f_axis[walk + 1] <= f_c) ++walk;  // the last point at or below f_c, as upper_bound - 1
+        pos = {walk, (f_c - f_axis[walk]) / (f_axis[walk + 1] - f_axis[walk])};
       }
+      located.push_back({j, pos});
+    }
+    // Node by node over the located frequencies: each frequency's sum over the eight nodes is
+    // formed in the same order as CellWeights::Interpolate, so the result is the same to the bit.
+    std::vector<double>& sum = scratch.sum;
+    for (int i = first_component; i < end_component; ++i) {
+      sum.assign(located.size(), 0.0);
+      for (int n = 0; n < 8; ++n) {
+        const double w = cell.weight[n];
+        const double* row = config.psd.Row(cell.node[n], i);
+        for (std::size_t k = 0; k < located.size(); ++k) {
+          const AxisPosition& pos = located[k].position;
+          sum[k] += w * (row[pos.cell] + pos.fraction * (row[pos.cell + 1] - row[pos.cell]));
+        }
+      }
+      for (std::size_t k = 0; k < located.size(); ++k) out[i][located[k].term] += scale * sum[k];
     }
   });
   // The rest of the weight is the undisturbed atmosphere (outside the grid, in the transition, or
