@@ -10,8 +10,9 @@
 //   - enters another grid cell (or its mirror image (x, -y, z), which mirrored configurations read),
 //   - has moved by more than `cell_fraction` of the local cell size along any axis since the last
 //     evaluation (outside the grid the nearest cell's size stands in for the transition's scale), or
-//   - was last evaluated more than `interval_s` ago (the ship's motion changes the configuration
-//     blend and the height above the sea even for a point fixed in S).
+//   - was last evaluated more than `interval_s` ago while the ship moves (its motion changes the
+//     configuration blend and the height above the sea even for a point fixed in S; on a ship at
+//     rest the trial's sampler leaves this rule out, studies/trial/air_sampler.cpp).
 // The error this holds is bounded in tests/studies/trial/air_sampler_test.cpp: for a move of
 // fractions phi_j of the cell along the axes, |S - S_held| <= sum_j phi_j E_j (E_j the largest nodal
 // difference along axis j) and hence |a - a_held| <= sqrt(2 df sum_j phi_j E_j).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
@@ -14,7 +15,11 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
   point_count_ = spec.coupling == Coupling::kMultiElement ? kElementPointCount : 1;
-  refresh_.fill(airwake::SpectrumRefresh(spec.spectrum_refresh));
+  // The interval rule is there for the ship's motion (spectrum_refresh.h): on a ship at rest the
+  // wake at a point fixed in S does not change, and only the point's own move brings a refresh.
+  airwake::SpectrumRefreshOptions refresh = spec.spectrum_refresh;
+  if (spec.ship_motion.IsStatic() && !refresh.EveryStep()) refresh.interval_s = std::numeric_limits<double>::infinity();
+  refresh_.fill(airwake::SpectrumRefresh(refresh));
   if (spec.turbulence) {
     const airwake::WakeState s0 = wake.Resolve(condition_, Pose(0));
     turbulence::SynthesisOptions o;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "fits/welch.h"
@@ -69,7 +70,11 @@ EdgeBounds CellEdgeBounds(const airwake::AirwakeModel& wake, const airwake::Wake
 void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft, const TrialSpec& held_spec,
                            const TrialSpec& exact_spec) {
   AirSampler held(held_spec, wake, aircraft), exact(exact_spec, wake, aircraft);
-  airwake::SpectrumRefresh mirror_of_rule(held_spec.spectrum_refresh);  // replays the sampler's rule: where it evaluated
+  // Replays the sampler's rule, to know where it evaluated: on this ship at rest, without the
+  // interval rule (AirSampler leaves it out when the ship does not move).
+  airwake::SpectrumRefreshOptions rule = held_spec.spectrum_refresh;
+  rule.interval_s = std::numeric_limits<double>::infinity();
+  airwake::SpectrumRefresh mirror_of_rule(rule);
 
   // A straight path through the grid's interior, 10 % to 90 % of the box on each axis in 60 s
   // (about 0.5 m/s: a hover's drift), held at 15 % of the box above its top to stay out of the
@@ -163,10 +168,38 @@ void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::
 
 TEST_F(AirSamplerRefreshTest, HeldAmplitudesStayWithinTheTrilinearBoundAndTheSpectrumIsUnchanged) {
   const airwake::AirwakeModel wake(*db_);
-  // The defaults (0.25 of a cell, 0.25 s: here the interval sets the pace), then the cell rule alone.
-  for (const airwake::SpectrumRefreshOptions held : {airwake::SpectrumRefreshOptions{}, airwake::SpectrumRefreshOptions{0.25, 10.0}}) {
+  // The defaults (a quarter of a cell; the ship is at rest, so the interval does not apply), then
+  // half a cell.
+  for (const airwake::SpectrumRefreshOptions held : {airwake::SpectrumRefreshOptions{}, airwake::SpectrumRefreshOptions{0.5, 0.25}}) {
     SCOPED_TRACE("cell fraction " + std::to_string(held.cell_fraction) + ", interval " + std::to_string(held.interval_s) + " s");
     CheckHeldAgainstExact(wake, *aircraft_, Spec(held), Spec({0.0, 0.0}));
+  }
+}
+
+TEST_F(AirSamplerRefreshTest, TheIntervalRuleRefreshesAFixedPointOnlyWhileTheShipMoves) {
+  // A point held fixed in S for 2 s: at rest its amplitudes are evaluated once; on a rolling ship
+  // (3 deg over 8 s) every 0.25 s, as the configuration blend and the height above the sea change.
+  const airwake::AirwakeModel wake(*db_);
+  for (const bool rolling : {false, true}) {
+    TrialSpec spec = Spec({});
+    if (rolling) spec.ship_motion = ship::ShipMotion::FromSinusoids({{ship::Dof::kRoll, units::DegToRad(3), 8.0, 0.0}});
+    AirSampler sampler(spec, wake, *aircraft_);
+    const Vec3d p_S{-8, 2, -6};
+    const frames::Rotation<double> level = frames::RotationFromEuler321(0.0, 0.0, 0.0);
+    const double flap[3] = {0, 0, 0};
+    std::vector<double> last;
+    int evaluations = 0;
+    for (int k = 0; k < 200; ++k) {
+      const double t = 0.01 * k;
+      const ship::ShipPose pose = sampler.Pose(t);
+      sampler.Step(t, sampler.ShipOrigin_W(t, pose) + pose.R_WS * p_S, {}, level, aircraft_->main_rotor.omega_rad_s, flap);
+      const std::span<const double> a = sampler.synthesizer()->amplitudes(0);
+      if (!std::equal(a.begin(), a.end(), last.begin(), last.end())) {
+        ++evaluations;
+        last.assign(a.begin(), a.end());
+      }
+    }
+    EXPECT_EQ(evaluations, rolling ? 8 : 1) << (rolling ? "rolling" : "at rest");
   }
 }
 
