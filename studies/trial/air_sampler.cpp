@@ -11,6 +11,24 @@ namespace deckwake::trial {
 
 using namespace rotorcraft;
 
+namespace {
+
+// [m] An upper bound on the distance between any two sampled points whatever the flapping: the
+// disc points stay on a sphere of 0.75 R about the hub (element_points.h), the others are fixed.
+double ElementPointSpan(const Aircraft& aircraft) {
+  const std::array<Vec3d, kElementPointCount> p = ElementPointsB(aircraft);
+  const double disk = 0.75 * aircraft.main_rotor.radius_m;
+  auto distance = [](const Vec3d& a, const Vec3d& b) { return std::sqrt(Dot(a - b, a - b)); };
+  double span = 2 * disk;
+  for (int i = 0; i < kDisk0; ++i) {
+    span = std::max(span, distance(p[i], p[kHubPoint]) + disk);
+    for (int j = 0; j < kDisk0; ++j) span = std::max(span, distance(p[i], p[j]));
+  }
+  return span;
+}
+
+}  // namespace
+
 AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake, const Aircraft& aircraft)
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
@@ -32,9 +50,12 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     // Convected: one set of three channels for the most upstream point, delayed to the others.
     convected_ = spec.phase == TurbulencePhase::kConvected && point_count_ > 1;
     if (convected_) {
-      // Up to 40 s of history: 40 m between points at 1 m/s relative airspeed.
+      // The longest delay is the largest along-flow distance between two points at the 1 m/s floor
+      // of the convection speed (AddConvectedTurbulence): the history holds that, and no more.
       const std::size_t steps = static_cast<std::size_t>(spec.duration_s / spec.time_step_s) + 2;
-      history_.emplace(3, std::min<std::size_t>(steps, static_cast<std::size_t>(40.0 / spec.time_step_s) + 2), spec.time_step_s);
+      const double longest_delay_s = ElementPointSpan(aircraft) / 1.0;
+      history_.emplace(3, std::min<std::size_t>(steps, static_cast<std::size_t>(std::ceil(longest_delay_s / spec.time_step_s)) + 3),
+                       spec.time_step_s);
     }
     if (spec.phase == TurbulencePhase::kCorrelated && spec.turbulence_method != turbulence::TurbulenceMethod::kFilters)
       throw InputError("turbulence.phase", "correlated", "needs turbulence.method filters (the correlation drives the filters' noise)");
