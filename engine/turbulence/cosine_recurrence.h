@@ -8,6 +8,15 @@
 
 namespace deckwake::turbulence {
 
+/// Returns sum_i amplitude[i] * cos_state[i] (the value at the current step), summed in the same
+/// order as CosineSumAndAdvance: another channel's value on the same phasors.
+template <typename T>
+inline T CosineSum(std::size_t term_count, const T* amplitude, const T* cos_state) {
+  T sum = T(0);
+  for (std::size_t i = 0; i < term_count; ++i) sum += amplitude[i] * cos_state[i];
+  return sum;
+}
+
 /// Returns sum_i amplitude[i] * cos_state[i] (the value at the current step) and advances every
 /// phasor by its rotation (cos_step, sin_step).
 template <typename T>

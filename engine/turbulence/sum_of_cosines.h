@@ -40,17 +40,21 @@ struct TermLayout {
 TermLayout MakeTermLayout(const SynthesisOptions& options, std::uint64_t seed, std::uint64_t trial_id,
                           std::uint32_t channel);
 
-/// Several independent channels (points x components) advanced together, one value per channel per
-/// step. Memory is allocated at construction only: Step() allocates nothing.
+/// Several channels (points x components) advanced together, one value per channel per step.
+/// Channels given the same Philox slot (identical phases at several points) have the same terms:
+/// they share one layout and one set of phasors, advanced once, each channel keeping its own
+/// amplitudes (the memory and the work of a point's phasors are then spent once, not per point, and
+/// every channel's value is the one it would have alone, bit for bit). Memory is allocated at
+/// construction only: Step() allocates nothing.
 class CosineSynthesizer {
  public:
   /// Channel c uses Philox slot `channel_slots[c]` (e.g. point x 3 + component).
   CosineSynthesizer(const SynthesisOptions& options, std::uint64_t seed, std::uint64_t trial_id,
                     std::span<const std::uint32_t> channel_slots);
 
-  std::size_t channel_count() const { return layouts_.size(); }
+  std::size_t channel_count() const { return group_of_.size(); }
   std::size_t term_count() const { return options_.term_count; }
-  const TermLayout& layout(std::size_t channel) const { return layouts_[channel]; }
+  const TermLayout& layout(std::size_t channel) const { return layouts_[group_of_[channel]]; }
 
   /// Channel c's term amplitudes a_i [unit], as last set.
   std::span<const double> amplitudes(std::size_t channel) const {
@@ -70,8 +74,11 @@ class CosineSynthesizer {
   void Resync();
 
   SynthesisOptions options_;
-  std::vector<TermLayout> layouts_;
-  std::vector<double> amplitude_, cos_state_, sin_state_, cos_step_, sin_step_;  // channel-major
+  std::vector<std::size_t> group_of_;                  // channel -> its slot's group
+  std::vector<std::vector<std::size_t>> channels_of_;  // group -> its channels, in channel order
+  std::vector<TermLayout> layouts_;                    // per group
+  std::vector<double> amplitude_;                      // channel-major
+  std::vector<double> cos_state_, sin_state_, cos_step_, sin_step_;  // group-major
   std::uint64_t step_ = 0;
 };
 

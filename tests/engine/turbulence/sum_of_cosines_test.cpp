@@ -168,6 +168,38 @@ TEST(CosineSynthesizer, VarianceIsHalfTheSumOfSquaredAmplitudesAndChannelsAreInd
   EXPECT_LT(std::abs(sum01 / steps / std::sqrt(var0 * var1)), 0.03);
 }
 
+TEST(CosineSynthesizer, ChannelsOnOneSlotSharePhasorsAndEachEqualsItsChannelAlone) {
+  // Identical phases at three points: slots {0, 1, 0, 1, 0, 1}, each channel its own amplitudes.
+  // Every channel's record equals, bit for bit, a synthesiser of that channel alone across resyncs,
+  // and the shared phasors make the six channels hold less than six separate ones.
+  SynthesisOptions o = Options(64);
+  o.resync_interval = 50;
+  const std::uint32_t shared[6] = {0, 1, 0, 1, 0, 1};
+  CosineSynthesizer synth(o, 5, 3, shared);
+  ASSERT_EQ(synth.channel_count(), 6u);
+  std::vector<CosineSynthesizer> alone;
+  std::vector<double> psd(o.term_count);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_EQ(synth.layout(c).frequency_hz, synth.layout(c % 2).frequency_hz);
+    const std::uint32_t slot[1] = {shared[c]};
+    alone.emplace_back(o, 5, 3, slot);
+    for (std::size_t i = 0; i < o.term_count; ++i) psd[i] = (1.0 + c) / (1.0 + synth.layout(c).frequency_hz[i]);
+    synth.SetPsd(c, psd);
+    alone.back().SetPsd(0, psd);
+  }
+  double out[6], one[1];
+  for (int k = 0; k < 300; ++k) {
+    synth.Step(out);
+    for (std::size_t c = 0; c < 6; ++c) {
+      alone[c].Step(one);
+      ASSERT_EQ(out[c], one[0]) << "step " << k << " channel " << c;
+    }
+  }
+  EXPECT_NE(out[0], out[2]);  // the points differ by their amplitudes
+  const std::uint32_t separate[6] = {0, 1, 2, 3, 4, 5};
+  EXPECT_LT(synth.HeapBytes(), CosineSynthesizer(o, 5, 3, separate).HeapBytes() / 2);
+}
+
 TEST(CosineSynthesizer, SameSeedSameRecord) {
   const SynthesisOptions o = Options();
   const std::uint32_t slots[1] = {4};
