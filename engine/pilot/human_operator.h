@@ -2,11 +2,13 @@
 // The pilot's human limits between the control law's command and the sticks (docs/pilot_model.md):
 // a pure time delay (McRuer's effective delay, 0.1-0.2 s), a first-order neuromuscular lag, stick
 // rate limits and the travel stops (0..100 % of each stick). Acts once per time step; the delay line
-// lives in the trial's state (a fixed ring buffer, nothing allocated per step). Templated on the
-// scalar so that double and SIMD packs of trials share it.
+// lives in the trial's state (a ring buffer sized at reset to the delay it serves, nothing allocated
+// per step). Templated on the scalar so that double and SIMD packs of trials share it.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "engine/core/demand.h"
 #include "engine/core/scalar.h"
@@ -21,6 +23,12 @@ using SticksOf = std::array<T, rotorcraft::kStickCount>;
 /// Longest delay line, in time steps (0.5 s at 1 ms steps).
 inline constexpr std::size_t kMaxDelaySteps = 512;
 
+/// The ring length a delay of delay_s at steps of dt_s reads (the two stored steps around it), at
+/// most kMaxDelaySteps: any ring at least this long gives the same sticks.
+inline std::size_t DelayLineSteps(double delay_s, double dt_s) {
+  return std::min<std::size_t>(static_cast<std::size_t>(std::floor(delay_s / dt_s)) + 2, kMaxDelaySteps);
+}
+
 struct HumanOperatorParameters {
   double delay_s = 0.15;               ///< [s] pure time delay (published range 0.1-0.2 s)
   double neuromuscular_lag_s = 0.1;    ///< [s] first-order lag of the arm and leg
@@ -30,16 +38,18 @@ struct HumanOperatorParameters {
 
 template <typename T>
 struct HumanOperatorState {
-  std::array<SticksOf<T>, kMaxDelaySteps> commands;  ///< ring buffer of past commands
+  std::vector<SticksOf<T>> commands;  ///< ring buffer of past commands (its length set by ResetHumanOperator)
   std::size_t newest = 0;                            ///< index of the latest command
   SticksOf<T> lagged{};                              ///< output of the neuromuscular lag [%]
   SticksOf<T> sticks{};                              ///< the sticks as moved [%]
 };
 
-/// The operator as it has been holding `sticks` (trim) for ever.
+/// The operator as it has been holding `sticks` (trim) for ever, with a delay line of `steps`
+/// (DelayLineSteps of the delay it will serve; 2..kMaxDelaySteps).
 template <typename T>
-void ResetHumanOperator(const SticksOf<T>& sticks, HumanOperatorState<T>& s) {
-  for (SticksOf<T>& c : s.commands) c = sticks;
+void ResetHumanOperator(const SticksOf<T>& sticks, HumanOperatorState<T>& s, std::size_t steps = kMaxDelaySteps) {
+  DECKWAKE_DEMAND(steps >= 2 && steps <= kMaxDelaySteps);
+  s.commands.assign(steps, sticks);
   s.newest = 0;
   s.lagged = sticks;
   s.sticks = sticks;
@@ -53,12 +63,13 @@ const SticksOf<T>& ActHumanOperator(const HumanOperatorParameters& p, double dt_
                                     HumanOperatorState<T>& s) {
   const double delay_steps = p.delay_s / dt_s;
   const std::size_t whole = static_cast<std::size_t>(std::floor(delay_steps));
-  DECKWAKE_DEMAND(whole + 1 < kMaxDelaySteps);
+  const std::size_t ring = s.commands.size();
+  DECKWAKE_DEMAND(whole + 1 < ring);
   const double fraction = delay_steps - static_cast<double>(whole);
-  s.newest = (s.newest + 1) % kMaxDelaySteps;
+  s.newest = (s.newest + 1) % ring;
   s.commands[s.newest] = command;
-  const SticksOf<T>& later = s.commands[(s.newest + kMaxDelaySteps - whole) % kMaxDelaySteps];
-  const SticksOf<T>& earlier = s.commands[(s.newest + kMaxDelaySteps - whole - 1) % kMaxDelaySteps];
+  const SticksOf<T>& later = s.commands[(s.newest + ring - whole) % ring];
+  const SticksOf<T>& earlier = s.commands[(s.newest + ring - whole - 1) % ring];
   const double alpha = p.neuromuscular_lag_s > 0 ? 1.0 - std::exp(-dt_s / p.neuromuscular_lag_s) : 1.0;
   for (int i = 0; i < rotorcraft::kStickCount; ++i) {
     const T delayed = T(1.0 - fraction) * later[i] + T(fraction) * earlier[i];

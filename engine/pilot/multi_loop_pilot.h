@@ -54,13 +54,14 @@ struct PilotState {
   HumanOperatorState<T> human;
 };
 
+/// `delay_line_steps`: the human operator's delay line (DelayLineSteps of the pilot's delay).
 template <typename T>
-void ResetPilot(const PilotTrim& trim, PilotState<T>& s) {
+void ResetPilot(const PilotTrim& trim, PilotState<T>& s, std::size_t delay_line_steps = kMaxDelaySteps) {
   for (T& v : s.integral) v = T(0);
   s.started = false;
   SticksOf<T> sticks;
   for (int i = 0; i < rotorcraft::kStickCount; ++i) sticks[i] = T(trim.sticks_pct[i]);
-  ResetHumanOperator(sticks, s.human);
+  ResetHumanOperator(sticks, s.human, delay_line_steps);
 }
 
 /// The control law's stick command [%] before the human limits; advances the integrators by dt_s

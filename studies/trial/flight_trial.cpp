@@ -161,7 +161,7 @@ class TrialLane {
       const Vec3d air = sampler_.MeanAir(0, p0_W, R_WB, x_[state::kRotorSpeed], &x_[state::kFlap]).fuselage_W - v_W;
       pilot_trim_.airspeed_mps = std::hypot(air.x, air.y);
     }
-    pilot::ResetPilot(pilot_trim_, pilot_state_);
+    pilot::ResetPilot(pilot_trim_, pilot_state_, pilot::DelayLineSteps(spec.human.delay_s, dt_));
     steps_ = static_cast<std::size_t>(std::floor(spec.duration_s / dt_ + 1e-9));
     if (options.record_samples) result_.samples.reserve(steps_ / spec.output_every + 2);
     u_ = u_trim;
@@ -268,7 +268,8 @@ class TrialLane {
 
   TrialResult Finish() {
     if (const std::optional<std::size_t> heap = sampler_.HeapBytes())
-      result_.working_bytes = sizeof(TrialLane) + *heap + kernels::RotorcraftBatch::BytesPerLane();
+      result_.working_bytes = sizeof(TrialLane) + *heap + pilot_state_.human.commands.capacity() * sizeof(pilot::Sticks) +
+                              kernels::RotorcraftBatch::BytesPerLane();
     if (result_.status != TrialStatus::kNotTrimmed) {
       result_.metrics = whole_.Finish();
       if (!hold_.empty()) result_.hold_metrics = hold_.Finish();

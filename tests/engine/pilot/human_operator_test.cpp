@@ -39,6 +39,25 @@ TEST(HumanOperator, PureDelayShiftsTheCommandByItsLength) {
   }
 }
 
+TEST(HumanOperator, ADelayLineOfTheDelaysOwnLengthMovesTheSticksAsTheLongestOne) {
+  // The ring sized by DelayLineSteps (a trial's) against the full kMaxDelaySteps ring, bit for bit,
+  // over a command that changes every step, for delays from none to 0.5 s at 10 ms and 1 ms steps.
+  HumanOperatorParameters p;
+  for (const double dt : {0.01, 0.001})
+    for (const double delay : {0.0, 0.004, 0.15, 0.155, 0.5}) {
+      p.delay_s = delay;
+      HumanOperatorState<double> sized, longest;
+      ResetHumanOperator<double>({40, 50, 60, 70}, sized, DelayLineSteps(delay, dt));
+      ResetHumanOperator<double>({40, 50, 60, 70}, longest);
+      EXPECT_LT(sized.commands.size(), longest.commands.size());
+      for (int k = 0; k < 1200; ++k) {
+        const SticksOf<double> command{50 + 20 * std::sin(0.05 * k), 50 + 10 * std::cos(0.03 * k), 55.0 + (k % 7), 45.0 - (k % 5)};
+        const SticksOf<double> a = ActHumanOperator(p, dt, command, sized), b = ActHumanOperator(p, dt, command, longest);
+        ASSERT_EQ(a, b) << "dt " << dt << " delay " << delay << " step " << k;
+      }
+    }
+}
+
 TEST(HumanOperator, LagIsFirstOrderAndRateLimitAndStopsHold) {
   const double dt = 0.001;
   HumanOperatorParameters p = Pure(0.0);
