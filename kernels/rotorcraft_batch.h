@@ -9,8 +9,10 @@
 // of its last trial (idle lanes cost as much as busy ones, and are counted as cost by `deckwake
 // bench`), never run on the scalar path.
 //
-// What this kernel does not do yet: sample the wake, run the pilot and accumulate the metrics inside
-// the batch loop (the study runner still flies each trial through studies/trial/flight_trial.cpp).
+// Every trial flies through it: trial::RunTrialBatch (studies/trial/flight_trial.h) samples each
+// lane's wake, runs its pilot and accumulates its metrics one trial at a time around this kernel,
+// which then steps all lanes' models together; the study runner flies batches of one pack width,
+// replay and `deckwake fly` a batch of one. The wake sampling, turbulence and pilot are not SIMD yet.
 #include <cstddef>
 #include <vector>
 

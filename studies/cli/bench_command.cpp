@@ -147,18 +147,14 @@ ClosedLoop FlyClosedLoop(const trial::TrialSpec& base, const airwake::AirwakeMod
   return c;
 }
 
+// Every metric of every trial (the whole trial's and the hold's, as the metrics JSON prints them:
+// shortest round-trip decimal, so equal text is equal bits), and the statuses.
 bool SameMetrics(const std::vector<trial::TrialResult>& a, const std::vector<trial::TrialResult>& b) {
   if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].status != b[i].status || a[i].metrics.has_value() != b[i].metrics.has_value()) return false;
-    if (!a[i].metrics) continue;
-    const trial::TrialMetrics &x = *a[i].metrics, &y = *b[i].metrics;
-    const double xs[] = {x.rms_position_error_m, x.max_position_error_m, x.max_abs_roll_deg, x.max_main_rotor_power_kw, x.max_hub_moment_nm,
-                         x.rms_control_rate_pct_per_s[0], x.rms_control_rate_pct_per_s[3], x.stabilisation_band_rms_pct[2]};
-    const double ys[] = {y.rms_position_error_m, y.max_position_error_m, y.max_abs_roll_deg, y.max_main_rotor_power_kw, y.max_hub_moment_nm,
-                         y.rms_control_rate_pct_per_s[0], y.rms_control_rate_pct_per_s[3], y.stabilisation_band_rms_pct[2]};
-    if (std::memcmp(xs, ys, sizeof(xs)) != 0) return false;
-  }
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (trial::MetricsJson(a[i].status, a[i].reason, a[i].metrics, a[i].hold_metrics, true).dump() !=
+        trial::MetricsJson(b[i].status, b[i].reason, b[i].metrics, b[i].hold_metrics, true).dump())
+      return false;
   return true;
 }
 

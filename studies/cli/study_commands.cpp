@@ -90,7 +90,7 @@ int RunStudy(const StudyOptions& o) {
   const study::StudyFlight flight(s.spec, s.db, s.aircraft);
   const study::StudyContext& context = flight.context();
   study::RunInfo info;
-  info.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  info.threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   info.ranks = ranks;
   if (!o.shard.empty()) {
     if (ranks > 1)
@@ -111,22 +111,36 @@ int RunStudy(const StudyOptions& o) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> finished{false};
   std::thread progress;
+  // The progress line stops with the run, however the run ends (an error included).
+  struct StopProgress {
+    std::atomic<bool>& finished;
+    std::thread& progress;
+    ~StopProgress() {
+      finished = true;
+      if (progress.joinable()) progress.join();
+    }
+  } stop_progress{finished, progress};
   // Every rank has checked the directory before any writes to it; a fresh run starts without the
   // journals of a run it replaces (rank 0 removes them before the ranks open theirs).
   study::MpiJob::Barrier();
   if (!o.resume && rank == 0) study::RemoveJournals(o.out);
   study::MpiJob::Barrier();
-  study::Journal journal(o.out, context, info, o.resume, ranks > 1 ? "journal.rank-" + std::to_string(rank) : "journal");
-  // Every rank has read the journals before any appends to its own: all agree on the trials left.
+  // Every rank reads the journals before any creates, cuts or appends to its own: all agree on the
+  // trials left, and none reads a file another is writing.
+  study::Journal journal(o.out, context, info, o.resume, ranks > 1 ? "journal.rank-" + std::to_string(rank) : "journal",
+                         [] { study::MpiJob::Barrier(); });
   study::MpiJob::Barrier();
   if (!quiet && o.resume) std::printf("  resuming: %zu trials already in the journal\n", journal.recovered().size());
-  if (!quiet) progress = std::thread([&] { ShowProgress(done, finished, mine, start); });
+  // Under MPI rank 0 sees only its own trials: no progress line there (the summary comes at the end).
+  if (!quiet && ranks == 1) progress = std::thread([&] { ShowProgress(done, finished, mine, start); });
   std::vector<study::TrialRow> records;
   if (ranks > 1) {
-    // Blocks of a few batches per thread: small enough to balance the ranks, large enough that a
-    // claim (one remote fetch-and-add on rank 0) costs nothing beside the block's trials.
+    // Blocks of two batches per thread of the widest rank: small enough to balance the ranks, large
+    // enough that a claim (one remote fetch-and-add on rank 0) costs nothing beside the block's
+    // trials. Every rank must cut the trials alike: the size is agreed over the ranks.
+    const std::size_t block = study::StudyBatchSize() * 2 * study::MpiJob::MaxOverRanks(static_cast<std::size_t>(info.threads));
     study::MpiJob::SharedCounter counter;
-    study::BlockClaim claim{study::StudyBatchSize() * static_cast<std::size_t>(info.threads) * 2, [&counter] { return counter.Next(); }};
+    study::BlockClaim claim{std::max<std::size_t>(block, 1), [&counter] { return counter.Next(); }};
     study::RunStudyRows(context, info, o.threads, &done, &journal, claim);
     study::MpiJob::Barrier();  // every rank's journal is complete on disk (flushed by RunStudyRows)
     if (rank == 0) {

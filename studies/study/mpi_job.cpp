@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <stdexcept>
 
 namespace deckwake::study {
@@ -44,6 +45,8 @@ void MpiJob::Start(int* argc, char*** argv) {
   g_initialised = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
+  if (provided < MPI_THREAD_FUNNELED)
+    throw std::runtime_error("the MPI library gives no MPI_THREAD_FUNNELED support (TBB threads run beside the MPI calls)");
 }
 
 void MpiJob::Finish() {
@@ -63,6 +66,13 @@ void MpiJob::Barrier() {
   if (g_initialised) MPI_Barrier(MPI_COMM_WORLD);
 }
 
+std::size_t MpiJob::MaxOverRanks(std::size_t value) {
+  if (!g_initialised) return value;
+  unsigned long long in = value, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
+  return static_cast<std::size_t>(out);
+}
+
 struct MpiJob::SharedCounter::State {
   MPI_Win window = MPI_WIN_NULL;
   std::uint64_t* value = nullptr;  // rank 0's counter (other ranks expose nothing)
@@ -75,11 +85,14 @@ MpiJob::SharedCounter::SharedCounter() : state_(new State) {
   MPI_Win_allocate(bytes, sizeof(std::uint64_t), MPI_INFO_NULL, MPI_COMM_WORLD, &state_->value, &state_->window);
   if (g_rank == 0) *state_->value = 0;
   MPI_Win_lock_all(0, state_->window);
-  MPI_Barrier(MPI_COMM_WORLD);  // rank 0's zero is in place before anyone counts
+  MPI_Win_sync(state_->window);  // rank 0's zero is in the window's public copy ...
+  MPI_Barrier(MPI_COMM_WORLD);   // ... before anyone counts
 }
 
 MpiJob::SharedCounter::~SharedCounter() {
-  if (state_->window != MPI_WIN_NULL) {
+  // Freeing the window is collective: a rank unwinding an error skips it (the error ends the whole
+  // job through MpiJob::Abort in main) rather than wait for ranks that will never join.
+  if (state_->window != MPI_WIN_NULL && std::uncaught_exceptions() == 0) {
     MPI_Win_unlock_all(state_->window);
     MPI_Win_free(&state_->window);
   }
@@ -107,6 +120,7 @@ void MpiJob::Abort(int code) { std::exit(code); }
 int MpiJob::Rank() { return 0; }
 int MpiJob::Size() { return 1; }
 void MpiJob::Barrier() {}
+std::size_t MpiJob::MaxOverRanks(std::size_t value) { return value; }
 struct MpiJob::SharedCounter::State {
   std::uint64_t local = 0;
 };

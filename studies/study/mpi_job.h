@@ -33,6 +33,8 @@ class MpiJob {
 
   /// Waits for every rank.
   static void Barrier();
+  /// The largest of every rank's `value` (collective).
+  static std::size_t MaxOverRanks(std::size_t value);
 
   /// A counter of the whole job, for handing out blocks of work: each call returns the next value
   /// (0, 1, 2, ...) counted over all ranks. Collective to create and to destroy.

@@ -128,7 +128,11 @@ std::size_t RecoverJournalFile(const std::string& path, const std::string& heade
                                std::vector<TrialRow>& rows) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line != header)
+  const bool whole_line = static_cast<bool>(std::getline(in, line)) && !in.eof();
+  // A file cut before its header was whole (killed between creating it and writing the header)
+  // holds nothing: it is an empty journal.
+  if (!whole_line && header.compare(0, line.size(), line) == 0) return 0;
+  if (!whole_line || line != header)
     throw InputError(path, "", "belongs to another study, other inputs, another build or another shard (" + line + "); it cannot be resumed");
   std::size_t keep = line.size() + 1;
   while (std::getline(in, line)) {
@@ -163,23 +167,25 @@ void RemoveJournals(const std::string& dir) {
   for (const std::string& path : JournalFiles(dir)) fs::remove(path);
 }
 
-Journal::Journal(const std::string& dir, const StudyContext& c, const RunInfo& info, bool resume, const std::string& file_name)
+Journal::Journal(const std::string& dir, const StudyContext& c, const RunInfo& info, bool resume, const std::string& file_name,
+                 const std::function<void()>& after_reading)
     : context_(c) {
   DECKWAKE_DEMAND(IsJournalFile(file_name));
   fs::create_directories(dir);
   const std::string path = (fs::path(dir) / file_name).string();
   const std::string header = JournalHeader(c, info);
+  std::size_t keep = 0;  // bytes of this journal's own file that hold its header and whole records
   if (resume) {
-    // Every journal of the run (one per rank of an MPI run), this one's torn tail cut off.
+    // Every journal of the run (one per rank of an MPI run); this one's torn tail is cut below.
     std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
-    std::size_t keep = 0;
     for (const std::string& file : JournalFiles(dir)) {
       const std::size_t valid = RecoverJournalFile(file, header, c, seen, recovered_);
-      if (file == path) keep = valid;
+      if (fs::path(file).filename() == file_name) keep = valid;
     }
-    if (fs::exists(path)) fs::resize_file(path, keep);
   }
-  const bool fresh = !resume || !fs::exists(path);
+  if (after_reading) after_reading();
+  if (resume && fs::exists(path)) fs::resize_file(path, keep);
+  const bool fresh = !resume || keep == 0;  // a new file, or one that held no whole header
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (resume ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw InputError(path, "", "cannot be written");
   if (fresh) {

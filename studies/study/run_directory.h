@@ -51,8 +51,10 @@ std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& c
 /// and this journal's own file is cut there.
 class Journal {
  public:
+  /// `after_reading` (optional) runs between reading the run's journals and opening this one's file
+  /// (an MPI job waits there for every rank: no rank may create or cut its file while another reads).
   Journal(const std::string& dir, const StudyContext& context, const RunInfo& info, bool resume,
-          const std::string& file_name = "journal");
+          const std::string& file_name = "journal", const std::function<void()>& after_reading = {});
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;

@@ -3,7 +3,8 @@
 #  1. the smoke study over 2 ranks x 1 thread writes tables byte-identical to a threaded run, each
 #     rank flying some of the trials into its own journal;
 #  2. a larger run killed with SIGKILL (the whole process group) mid-way and resumed with
-#     `mpirun -np 2 --resume` writes the same tables as an uninterrupted run;
+#     `mpirun -np 2 --resume`, or with 3 ranks (a new rank's journal created while the others read
+#     theirs), writes the same tables as an uninterrupted run;
 #  3. the journals of a killed MPI run resume on threads alone (no MPI) to the same tables.
 # As root (CI), OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM); shared memory and loopback only.
 # usage: mpi_study_test.sh DECKWAKE SOURCE_DIR
@@ -55,8 +56,11 @@ sleep 0.5
 killed=$(cat "${work}"/big_mpi/journal.rank-* | wc -l)
 echo "ok: killed with $((killed - 2)) trials in the journals"
 cp -r "${work}/big_mpi" "${work}/big_threaded_resume"
+cp -r "${work}/big_mpi" "${work}/big_three_ranks"
 "${mpirun_2[@]}" "${deckwake}" run "${big}" --out "${work}/big_mpi" --threads 1 --resume --quiet
 same_tables "${work}/big_threads" "${work}/big_mpi" "killed mpirun -np 2 run resumed on 2 ranks vs uninterrupted"
+mpirun -np 3 --oversubscribe --bind-to none "${deckwake}" run "${big}" --out "${work}/big_three_ranks" --threads 1 --resume --quiet
+same_tables "${work}/big_threads" "${work}/big_three_ranks" "killed mpirun -np 2 run resumed on 3 ranks vs uninterrupted"
 
 # 3. The killed run's rank journals resumed without MPI.
 "${deckwake}" run "${big}" --out "${work}/big_threaded_resume" --threads 2 --resume --quiet
