@@ -41,14 +41,18 @@ double AirwakeModel::ShipShare(const Vec3d& p_S) const {
   return keep;
 }
 
-PointStencil AirwakeModel::Stencil(const Vec3d& p_S) const {
+PointStencil AirwakeModel::Stencil(const Vec3d& p_S) const { return StencilNear(p_S, nullptr); }
+
+PointStencil AirwakeModel::Stencil(const Vec3d& p_S, const StencilCells& near) const { return StencilNear(p_S, &near); }
+
+PointStencil AirwakeModel::StencilNear(const Vec3d& p_S, const StencilCells* near) const {
   PointStencil st;
   const Vec3d lo = db_.grid.lower_corner(), hi = db_.grid.upper_corner();
   const Vec3d points[2] = {p_S, Mirror(p_S)};
   for (int m = 0; m < 2; ++m) {
     Vec3d clamped = points[m];
     for (int i = 0; i < 3; ++i) clamped[i] = std::clamp(clamped[i], lo[i], hi[i]);
-    st.cell[m] = db_.grid.Weights(clamped);
+    st.cell[m] = near ? db_.grid.Weights(clamped, (*near)[m]) : db_.grid.Weights(clamped);
     st.ship_share[m] = ShipShare(points[m]);
   }
   return st;

@@ -76,6 +76,10 @@ class AirwakeModel {
   WakeState Resolve(const WindCondition& condition, const ship::ShipPose& pose) const;
 
   PointStencil Stencil(const Vec3d& p_SQ_S) const;
+  /// The cells a stencil's two trilinear blends (the point's and its mirror image's) lie in.
+  using StencilCells = std::array<std::array<std::size_t, 3>, 2>;
+  /// The same, trying the cells `near` (the point's a step ago) first: the same stencil.
+  PointStencil Stencil(const Vec3d& p_SQ_S, const StencilCells& near) const;
 
   MeanSample Mean(const WakeState& state, const Vec3d& p_SQ_S, const ship::ShipPose& pose) const;
   MeanSample Mean(const WakeState& state, const Vec3d& p_SQ_S, const PointStencil& stencil, const ship::ShipPose& pose) const;
@@ -103,6 +107,7 @@ class AirwakeModel {
   AtmosphereSpectrum AtmosphereAt(const WakeState& state, double height_m) const;
 
  private:
+  PointStencil StencilNear(const Vec3d& p_S, const StencilCells* near) const;
   double ShipShare(const Vec3d& p_S) const;
   void AccumulatePsd(const WakeState& state, const Vec3d& p_S, const PointStencil& stencil, const ship::ShipPose& pose,
                      std::span<const double> frequency_hz, const std::span<double> (&out)[3], int first_component,

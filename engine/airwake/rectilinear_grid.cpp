@@ -25,10 +25,17 @@ bool RectilinearGrid::Contains(const Vec3d& p_S) const {
 }
 
 CellWeights RectilinearGrid::Weights(const Vec3d& p_S) const {
-  const AxisPosition px = LocateOnAxis(axes_[0], p_S.x);
-  const AxisPosition py = LocateOnAxis(axes_[1], p_S.y);
-  const AxisPosition pz = LocateOnAxis(axes_[2], p_S.z);
+  return WeightsAt(LocateOnAxis(axes_[0], p_S.x), LocateOnAxis(axes_[1], p_S.y), LocateOnAxis(axes_[2], p_S.z));
+}
+
+CellWeights RectilinearGrid::Weights(const Vec3d& p_S, const std::array<std::size_t, 3>& near) const {
+  return WeightsAt(LocateOnAxisNear(axes_[0], p_S.x, near[0]), LocateOnAxisNear(axes_[1], p_S.y, near[1]),
+                   LocateOnAxisNear(axes_[2], p_S.z, near[2]));
+}
+
+CellWeights RectilinearGrid::WeightsAt(const AxisPosition& px, const AxisPosition& py, const AxisPosition& pz) const {
   CellWeights cw;
+  cw.cell = {px.cell, py.cell, pz.cell};
   int k = 0;
   for (int dx = 0; dx < 2; ++dx) {
     const double wx = dx ? px.fraction : 1.0 - px.fraction;

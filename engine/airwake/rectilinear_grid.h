@@ -18,6 +18,7 @@ namespace deckwake::airwake {
 struct CellWeights {
   std::array<std::size_t, 8> node{};
   std::array<double, 8> weight{};
+  std::array<std::size_t, 3> cell{};  ///< the cell's lower node index along each axis
 
   /// Trilinear interpolation of a nodal field: sum over the eight nodes of weight * value(node).
   template <typename ValueAtNode>
@@ -50,8 +51,11 @@ class RectilinearGrid {
   /// Trilinear weights of the cell enclosing p_S; p_S must lie inside the grid box (clamp first).
   /// Exact at nodes (one weight is 1) and continuous across cell faces.
   CellWeights Weights(const Vec3d& p_S) const;
+  /// The same, trying the cell `near` (e.g. the point's cell a step ago) first: the same weights.
+  CellWeights Weights(const Vec3d& p_S, const std::array<std::size_t, 3>& near) const;
 
  private:
+  CellWeights WeightsAt(const AxisPosition& px, const AxisPosition& py, const AxisPosition& pz) const;
   std::array<std::vector<double>, 3> axes_;
 };
 

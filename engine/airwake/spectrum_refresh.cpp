@@ -18,9 +18,20 @@ SpectrumRefresh::CellOf SpectrumRefresh::Locate(const RectilinearGrid& grid, con
   return c;
 }
 
+SpectrumRefresh::CellOf SpectrumRefresh::Of(const RectilinearGrid& grid, const std::array<std::size_t, 3>& cell) {
+  CellOf c;
+  c.index = cell;
+  for (int j = 0; j < 3; ++j) c.size_m[j] = grid.axis(j)[cell[j] + 1] - grid.axis(j)[cell[j]];
+  return c;
+}
+
 bool SpectrumRefresh::Due(const RectilinearGrid& grid, const Vec3d& p_S, double t_s) {
   if (options_.EveryStep()) return true;
-  const CellOf cell = Locate(grid, p_S), mirror = Locate(grid, {p_S.x, -p_S.y, p_S.z});
+  return Due(p_S, t_s, Locate(grid, p_S), Locate(grid, {p_S.x, -p_S.y, p_S.z}));
+}
+
+bool SpectrumRefresh::Due(const Vec3d& p_S, double t_s, const CellOf& cell, const CellOf& mirror) {
+  if (options_.EveryStep()) return true;
   bool due = !evaluated_ || cell.index != cell_.index || mirror.index != mirror_cell_.index || t_s - t_s_ > options_.interval_s;
   for (int j = 0; j < 3 && !due; ++j) due = std::abs(p_S[j] - p_S_m[j]) > options_.cell_fraction * cell.size_m[j];
   if (!due) return false;

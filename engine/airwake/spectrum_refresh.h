@@ -39,6 +39,10 @@ class SpectrumRefresh {
   /// True when the point at p_S (ship frame, unclamped) is due a new evaluation at time t_s; a true
   /// answer records (p_S, its cells, t_s) as the last evaluation. Always true the first time.
   bool Due(const RectilinearGrid& grid, const Vec3d& p_S, double t_s);
+  struct CellOf;
+  /// The same, given the cells of p_S and of its mirror image (x, -y, z) as a point stencil has
+  /// already located them (PointStencil::cell[0 / 1].cell): no search of its own.
+  bool Due(const Vec3d& p_S, double t_s, const CellOf& cell, const CellOf& mirror);
 
   /// Forget the last evaluation (the next Due answers true).
   void Reset() { evaluated_ = false; }
@@ -49,6 +53,8 @@ class SpectrumRefresh {
     Vec3d size_m;  ///< [m] the cell's edge lengths
   };
   static CellOf Locate(const RectilinearGrid& grid, const Vec3d& p_S);
+  /// The cell with lower node indices `cell` (as CellWeights::cell gives them).
+  static CellOf Of(const RectilinearGrid& grid, const std::array<std::size_t, 3>& cell);
 
  private:
   SpectrumRefreshOptions options_;

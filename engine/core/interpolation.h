@@ -22,6 +22,14 @@ inline AxisPosition LocateOnAxis(const std::vector<double>& axis, double value) 
   return {cell, (value - axis[cell]) / (axis[cell + 1] - axis[cell])};
 }
 
+/// LocateOnAxis, trying the cell `guess` first (a point that moves a little stays in its cell): the
+/// same cell and fraction, without the search when the guess holds.
+inline AxisPosition LocateOnAxisNear(const std::vector<double>& axis, double value, std::size_t guess) {
+  if (guess + 1 < axis.size() && value > axis.front() && value < axis.back() && axis[guess] <= value && value < axis[guess + 1])
+    return {guess, (value - axis[guess]) / (axis[guess + 1] - axis[guess])};
+  return LocateOnAxis(axis, value);
+}
+
 /// Linear interpolation of y(axis) at `value`, held constant beyond the ends.
 inline double InterpolateOnAxis(const std::vector<double>& axis, const double* y, double value) {
   const AxisPosition p = LocateOnAxis(axis, value);

@@ -22,10 +22,11 @@ inline T CosineSum(std::size_t term_count, const T* amplitude, const T* cos_stat
 template <typename T>
 inline T CosineSumAndAdvance(std::size_t term_count, const T* amplitude, T* cos_state, T* sin_state, const T* cos_step,
                              const T* sin_step) {
-  T sum = T(0);
+  // The sum first (a reduction, kept in term order), then the rotation on its own: a loop without
+  // a reduction, which the compiler vectorises across terms. The same numbers as one fused loop.
+  const T sum = CosineSum(term_count, amplitude, cos_state);
   for (std::size_t i = 0; i < term_count; ++i) {
     const T c = cos_state[i], s = sin_state[i];
-    sum += amplitude[i] * c;
     cos_state[i] = c * cos_step[i] - s * sin_step[i];
     sin_state[i] = s * cos_step[i] + c * sin_step[i];
   }

@@ -87,7 +87,9 @@ AirAtElements<double> AirSampler::MeanAir(double t, const Vec3d& p_WB_W, const f
 
 AirAtElements<double> AirSampler::Step(double t, const Vec3d& p_WB_W, const Vec3d& v_WB_W, const frames::Rotation<double>& R_WB,
                                        double omega, const double flap[3], Vec3d* mean_air_W, airwake::Domain* domain) {
-  SampledMean m = SampleMean(t, p_WB_W, R_WB, flap);
+  SampledMean m = SampleMean(t, p_WB_W, R_WB, flap, has_last_cells_ ? &last_cells_ : nullptr);
+  for (int p = 0; p < point_count_; ++p) last_cells_[p] = {m.stencil[p].cell[0].cell, m.stencil[p].cell[1].cell};
+  has_last_cells_ = true;
   if (mean_air_W) *mean_air_W = m.air_W[0];
   if (domain) *domain = m.domain;
   if (spec_.turbulence) {
@@ -97,7 +99,8 @@ AirAtElements<double> AirSampler::Step(double t, const Vec3d& p_WB_W, const Vec3
   return Assemble(m.air_W, R_WB, omega);
 }
 
-AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3]) const {
+AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3],
+                                               const std::array<airwake::AirwakeModel::StencilCells, kElementPointCount>* near) const {
   SampledMean m;
   m.t_s = t;
   m.points_B = ElementPointsB(aircraft_, flap);
@@ -108,7 +111,7 @@ AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, co
   for (int p = 0; p < point_count_; ++p) {
     const Vec3d point_B = point_count_ == 1 ? Vec3d{} : m.points_B[p];
     m.p_S[p] = R_SW * (p_WB_W + R_WB * point_B - origin_W);
-    m.stencil[p] = wake_.Stencil(m.p_S[p]);
+    m.stencil[p] = near ? wake_.Stencil(m.p_S[p], (*near)[p]) : wake_.Stencil(m.p_S[p]);
     const airwake::MeanSample mean = wake_.Mean(m.state, m.p_S[p], m.stencil[p], m.pose);
     m.air_W[p] = m.pose.R_WS * mean.va_S + ShipVelocity_W();
     if (p == 0) m.domain = mean.domain;
@@ -193,7 +196,12 @@ std::optional<std::size_t> AirSampler::HeapBytes() const {
 }
 
 bool AirSampler::SpectrumDue(int p, const SampledMean& m) {
-  return refresh_[static_cast<std::size_t>(p)].Due(wake_.database().grid, m.p_S[p], m.t_s);
+  // The point's stencil has located its cell and its mirror's (both clamped into the grid, as
+  // SpectrumRefresh::Locate does): the rule reuses them.
+  const airwake::RectilinearGrid& grid = wake_.database().grid;
+  const airwake::PointStencil& st = m.stencil[p];
+  return refresh_[static_cast<std::size_t>(p)].Due(m.p_S[p], m.t_s, airwake::SpectrumRefresh::Of(grid, st.cell[0].cell),
+                                                   airwake::SpectrumRefresh::Of(grid, st.cell[1].cell));
 }
 
 AirAtElements<double> AirSampler::Assemble(const std::array<Vec3d, kElementPointCount>& air_W, const frames::Rotation<double>& R_WB,

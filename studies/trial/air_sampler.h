@@ -67,7 +67,9 @@ class AirSampler {
     airwake::Domain domain = airwake::Domain::kMeasured;  ///< at the first point
   };
 
-  SampledMean SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3]) const;
+  /// `near` (optional): the points' stencil cells a step ago, where each search starts.
+  SampledMean SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3],
+                         const std::array<airwake::AirwakeModel::StencilCells, rotorcraft::kElementPointCount>* near = nullptr) const;
   // Identical or independent phases: one synthesiser channel per point and component (identical
   // phases share their slots, see the constructor).
   void AddTurbulence(SampledMean& m);
@@ -95,6 +97,8 @@ class AirSampler {
   std::array<airwake::SpectrumRefresh, rotorcraft::kElementPointCount> refresh_;
   double variance_[rotorcraft::kElementPointCount][3] = {};  ///< [(m/s)^2] convected: each point's, as last evaluated
   int upstream_ = -1;  ///< convected: the point whose spectra drive the synthesiser
+  std::array<airwake::AirwakeModel::StencilCells, rotorcraft::kElementPointCount> last_cells_;  ///< the points' stencil cells of the last step
+  bool has_last_cells_ = false;
 };
 
 }  // namespace deckwake::trial

@@ -122,6 +122,34 @@ TEST(LocateOnAxisTest, NanStaysInsideTheAxis) {
   EXPECT_LE(p.cell, axis.size() - 2);
 }
 
+TEST(LocateOnAxisTest, StartingFromAGuessGivesTheSameCellAndFractionForAnyGuess) {
+  // Values inside cells, on nodes, at and beyond the ends, NaN; every guess, right or wrong.
+  const std::vector<double> axis = {-3.0, -1.5, 0.0, 0.25, 2.0, 7.5};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double v : {-4.0, -3.0, -2.9, -1.5, -0.2, 0.0, 0.1, 0.25, 1.99, 2.0, 7.4, 7.5, 9.0, nan})
+    for (std::size_t guess = 0; guess < axis.size() + 2; ++guess) {
+      const AxisPosition a = LocateOnAxis(axis, v), b = LocateOnAxisNear(axis, v, guess);
+      EXPECT_EQ(a.cell, b.cell) << v << " guess " << guess;
+      if (std::isnan(a.fraction)) {
+        EXPECT_TRUE(std::isnan(b.fraction));
+      } else {
+        EXPECT_EQ(a.fraction, b.fraction) << v << " guess " << guess;
+      }
+    }
+}
+
+TEST(RectilinearGridTest, WeightsFromANearbyCellEqualTheSearchedOnes) {
+  const RectilinearGrid grid({0, 1, 2, 4}, {-2, 0, 3}, {-5, -1, 0});
+  for (const Vec3d& p : {Vec3d{0.5, -1, -3}, Vec3d{2, 0, -1}, Vec3d{4, 3, 0}, Vec3d{0, -2, -5}, Vec3d{3.9, 2.9, -0.1}})
+    for (const std::array<std::size_t, 3>& near : {std::array<std::size_t, 3>{0, 0, 0}, std::array<std::size_t, 3>{2, 1, 1},
+                                                   grid.Weights(p).cell}) {
+      const CellWeights a = grid.Weights(p), b = grid.Weights(p, near);
+      EXPECT_EQ(a.node, b.node);
+      EXPECT_EQ(a.weight, b.weight);
+      EXPECT_EQ(a.cell, b.cell);
+    }
+}
+
 TEST(RectilinearGridTest, NodeIndexIsXMajorAndMatchesNodePosition) {
   const RectilinearGrid grid = Grid();
   EXPECT_EQ(grid.node_count(), kX.size() * kY.size() * kZ.size());

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace deckwake::airwake {
 namespace {
 
@@ -71,6 +73,29 @@ TEST(SpectrumRefresh, ZeroFractionAndIntervalIsEveryStepAndResetForcesOne) {
   ASSERT_TRUE(r.Due(Grid(), {0.5, 0.5, -1.0}, 0.0));
   r.Reset();
   EXPECT_TRUE(r.Due(Grid(), {0.5, 0.5, -1.0}, 0.0));
+}
+
+TEST(SpectrumRefresh, GivenTheStencilsCellsItDecidesAsWhenItLocatesThem) {
+  // A path across cells and mirror cells, in and out of the grid: the rule given the cells a
+  // CellWeights holds (clamped into the box, as a point stencil locates them) answers as the rule
+  // that locates them itself.
+  const RectilinearGrid grid = Grid();
+  SpectrumRefresh locating, given;
+  int due = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.01 * k;
+    const Vec3d p{-0.5 + 0.011 * k, -3.5 + 0.019 * k, -9 + 0.03 * k};
+    auto clamped = [&](Vec3d q) {
+      for (int i = 0; i < 3; ++i) q[i] = std::clamp(q[i], grid.axis(i).front(), grid.axis(i).back());
+      return q;
+    };
+    const SpectrumRefresh::CellOf cell = SpectrumRefresh::Of(grid, grid.Weights(clamped(p)).cell);
+    const SpectrumRefresh::CellOf mirror = SpectrumRefresh::Of(grid, grid.Weights(clamped({p.x, -p.y, p.z})).cell);
+    const bool a = locating.Due(grid, p, t), b = given.Due(p, t, cell, mirror);
+    ASSERT_EQ(a, b) << "step " << k;
+    due += a;
+  }
+  EXPECT_GT(due, 10);  // the path does refresh, often
 }
 
 }  // namespace
