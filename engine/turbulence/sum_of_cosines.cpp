@@ -48,59 +48,65 @@ TermLayout MakeTermLayout(const SynthesisOptions& o, std::uint64_t seed, std::ui
 
 CosineSynthesizer::CosineSynthesizer(const SynthesisOptions& options, std::uint64_t seed, std::uint64_t trial_id,
                                      std::span<const std::uint32_t> channel_slots)
-    : options_(options) {
+    : options_(options), seed_(seed), trial_id_(trial_id) {
   ValidateSynthesisOptions(options, "synthesis ");
   const std::size_t n = options.term_count;
-  std::vector<std::uint32_t> group_slots;
   for (std::uint32_t slot : channel_slots) {
-    const auto found = std::find(group_slots.begin(), group_slots.end(), slot);
-    group_of_.push_back(static_cast<std::size_t>(found - group_slots.begin()));
-    if (found == group_slots.end()) {
-      group_slots.push_back(slot);
+    const auto found = std::find(slots_.begin(), slots_.end(), slot);
+    group_of_.push_back(static_cast<std::size_t>(found - slots_.begin()));
+    if (found == slots_.end()) {
+      slots_.push_back(slot);
       channels_of_.emplace_back();
-      layouts_.push_back(MakeTermLayout(options, seed, trial_id, slot));
     }
     channels_of_[group_of_.back()].push_back(group_of_.size() - 1);
   }
-  const std::size_t phasors = n * layouts_.size();
+  const std::size_t phasors = n * slots_.size();
+  frequency_hz_.resize(phasors);
   amplitude_.assign(n * group_of_.size(), 0.0);
   cos_state_.assign(phasors, 0.0);
   sin_state_.assign(phasors, 0.0);
   cos_step_.resize(phasors);
   sin_step_.resize(phasors);
-  for (std::size_t g = 0; g < layouts_.size(); ++g)
+  for (std::size_t g = 0; g < slots_.size(); ++g) {
+    const TermLayout layout = MakeTermLayout(options, seed, trial_id, slots_[g]);
+    if (g == 0) bandwidth_hz_ = layout.bandwidth_hz;  // the bands depend on the options alone
     for (std::size_t i = 0; i < n; ++i) {
-      const double w_dt = 2.0 * units::kPi * layouts_[g].frequency_hz[i] * options.time_step_s;
+      frequency_hz_[g * n + i] = layout.frequency_hz[i];
+      const double w_dt = 2.0 * units::kPi * layout.frequency_hz[i] * options.time_step_s;
       cos_step_[g * n + i] = std::cos(w_dt);
       sin_step_[g * n + i] = std::sin(w_dt);
     }
+  }
   Resync();
 }
 
 void CosineSynthesizer::SetPsd(std::size_t channel, std::span<const double> psd) {
   const std::size_t n = options_.term_count;
   DECKWAKE_DEMAND(channel < group_of_.size() && psd.size() == n);
-  const TermLayout& layout = layouts_[group_of_[channel]];
-  for (std::size_t i = 0; i < n; ++i) amplitude_[channel * n + i] = std::sqrt(2.0 * std::max(psd[i], 0.0) * layout.bandwidth_hz[i]);
+  for (std::size_t i = 0; i < n; ++i) amplitude_[channel * n + i] = std::sqrt(2.0 * std::max(psd[i], 0.0) * bandwidth_hz_[i]);
 }
 
 void CosineSynthesizer::Resync() {
   const std::size_t n = options_.term_count;
   const double t = static_cast<double>(step_) * options_.time_step_s;
-  for (std::size_t g = 0; g < layouts_.size(); ++g)
+  for (std::size_t g = 0; g < slots_.size(); ++g) {
+    // The phases are drawn again from Philox (the same draw as at construction): not kept between
+    // resyncs, a few thousand steps apart.
+    const TermLayout layout = MakeTermLayout(options_, seed_, trial_id_, slots_[g]);
     for (std::size_t i = 0; i < n; ++i) {
       // Whole cycles dropped before scaling by 2 pi keeps the phase accurate for long records.
-      const double cycles = layouts_[g].frequency_hz[i] * t;
-      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + layouts_[g].phase_rad[i];
+      const double cycles = layout.frequency_hz[i] * t;
+      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + layout.phase_rad[i];
       cos_state_[g * n + i] = std::cos(theta);
       sin_state_[g * n + i] = std::sin(theta);
     }
+  }
 }
 
 void CosineSynthesizer::Step(std::span<double> out) {
   DECKWAKE_DEMAND(out.size() == group_of_.size());
   const std::size_t n = options_.term_count;
-  for (std::size_t g = 0; g < layouts_.size(); ++g) {
+  for (std::size_t g = 0; g < slots_.size(); ++g) {
     const std::size_t o = g * n;
     const std::vector<std::size_t>& channels = channels_of_[g];
     // A group's other channels read the phasors before its first one advances them.
@@ -112,11 +118,11 @@ void CosineSynthesizer::Step(std::span<double> out) {
 }
 
 std::size_t CosineSynthesizer::HeapBytes() const {
-  std::size_t doubles = amplitude_.capacity() + cos_state_.capacity() + sin_state_.capacity() + cos_step_.capacity() + sin_step_.capacity();
-  for (const TermLayout& l : layouts_) doubles += l.frequency_hz.capacity() + l.bandwidth_hz.capacity() + l.phase_rad.capacity();
+  const std::size_t doubles = frequency_hz_.capacity() + bandwidth_hz_.capacity() + amplitude_.capacity() + cos_state_.capacity() +
+                              sin_state_.capacity() + cos_step_.capacity() + sin_step_.capacity();
   std::size_t indices = group_of_.capacity();
   for (const std::vector<std::size_t>& c : channels_of_) indices += c.capacity();
-  return doubles * sizeof(double) + layouts_.capacity() * sizeof(TermLayout) + indices * sizeof(std::size_t) +
+  return doubles * sizeof(double) + slots_.capacity() * sizeof(std::uint32_t) + indices * sizeof(std::size_t) +
          channels_of_.capacity() * sizeof(std::vector<std::size_t>);
 }
 

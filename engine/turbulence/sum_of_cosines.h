@@ -54,7 +54,15 @@ class CosineSynthesizer {
 
   std::size_t channel_count() const { return group_of_.size(); }
   std::size_t term_count() const { return options_.term_count; }
-  const TermLayout& layout(std::size_t channel) const { return layouts_[group_of_[channel]]; }
+  /// [Hz] channel c's term frequencies f_i, increasing (held: the wake's PSD is evaluated there).
+  std::span<const double> frequency_hz(std::size_t channel) const {
+    return {frequency_hz_.data() + group_of_[channel] * options_.term_count, options_.term_count};
+  }
+  /// [Hz] the terms' bandwidths df_i, the same for every channel (the log bands of the options).
+  std::span<const double> bandwidth_hz() const { return bandwidth_hz_; }
+  /// Channel c's whole layout, phases included, made again from its Philox slot (set-up and tests;
+  /// the synthesiser keeps only what each step needs).
+  TermLayout layout(std::size_t channel) const { return MakeTermLayout(options_, seed_, trial_id_, slots_[group_of_[channel]]); }
 
   /// Channel c's term amplitudes a_i [unit], as last set.
   std::span<const double> amplitudes(std::size_t channel) const {
@@ -74,9 +82,12 @@ class CosineSynthesizer {
   void Resync();
 
   SynthesisOptions options_;
+  std::uint64_t seed_ = 0, trial_id_ = 0;
+  std::vector<std::uint32_t> slots_;                   // group -> its Philox slot
   std::vector<std::size_t> group_of_;                  // channel -> its slot's group
   std::vector<std::vector<std::size_t>> channels_of_;  // group -> its channels, in channel order
-  std::vector<TermLayout> layouts_;                    // per group
+  std::vector<double> frequency_hz_;                   // group-major
+  std::vector<double> bandwidth_hz_;                   // shared by every group
   std::vector<double> amplitude_;                      // channel-major
   std::vector<double> cos_state_, sin_state_, cos_step_, sin_step_;  // group-major
   std::uint64_t step_ = 0;

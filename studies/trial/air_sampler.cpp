@@ -131,7 +131,7 @@ void AirSampler::AddTurbulence(SampledMean& m) {
   for (int p = 0; p < point_count_; ++p) {
     if (!SpectrumDue(p, m)) continue;
     for (int c = 0; c < 3; ++c) {
-      wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(p * 3 + c).frequency_hz, psd_);
+      wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->frequency_hz(p * 3 + c), psd_);
       synth_->SetPsd(p * 3 + c, psd_);
     }
   }
@@ -166,9 +166,9 @@ void AirSampler::AddConvectedTurbulence(const Vec3d& v_WB_W, const frames::Rotat
     for (int p = 0; p < point_count_; ++p) {
       if (!SpectrumDue(p, m)) continue;
       for (int c = 0; c < 3; ++c) {
-        wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->layout(c).frequency_hz, psd_);
+        wake_.PsdComponent(m.state, m.p_S[p], m.stencil[p], m.pose, c, synth_->frequency_hz(c), psd_);
         double v = 0;
-        for (std::size_t k = 0; k < psd_.size(); ++k) v += psd_[k] * synth_->layout(c).bandwidth_hz[k];
+        for (std::size_t k = 0; k < psd_.size(); ++k) v += psd_[k] * synth_->bandwidth_hz()[k];
         variance_[p][c] = v;
         if (p == upstream) synth_->SetPsd(c, psd_);
       }

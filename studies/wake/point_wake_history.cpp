@@ -94,7 +94,7 @@ PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, con
   // its own jittered frequencies.
   auto set_interpolated = [&](const airwake::WakeState& state, const ship::ShipPose& pose) {
     for (int i = 0; i < 3; ++i) {
-      model.PsdComponent(state, r.p_SQ_S, stencil, pose, i, synth.layout(i).frequency_hz, term_psd[i]);
+      model.PsdComponent(state, r.p_SQ_S, stencil, pose, i, synth.frequency_hz(i), term_psd[i]);
       synth.SetPsd(i, term_psd[i]);
     }
   };
@@ -115,7 +115,7 @@ PointWakeHistory ComputePointWakeHistory(const airwake::AirwakeModel& model, con
     const std::size_t zone = zones.ZoneOf(r.p_SQ_S);
     for (int i = 0; i < 3; ++i) {
       for (std::size_t k = 0; k < o.term_count; ++k)
-        term_psd[i][k] = InterpolateOnAxis(fine, zones.Psd(zone, i).data(), synth.layout(i).frequency_hz[k]);
+        term_psd[i][k] = InterpolateOnAxis(fine, zones.Psd(zone, i).data(), synth.frequency_hz(i)[k]);
       synth.SetPsd(i, term_psd[i]);
     }
   } else {

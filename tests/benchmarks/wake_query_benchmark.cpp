@@ -104,7 +104,7 @@ void BM_FullWakeStepSevenPoints(benchmark::State& state) {
       const airwake::PointStencil stencil = s.model.Stencil(points[p]);
       benchmark::DoNotOptimize(s.model.Mean(s.state, points[p], stencil, s.pose));
       for (int i = 0; i < 3; ++i) {
-        s.model.PsdComponent(s.state, points[p], stencil, s.pose, i, s.synth.layout(p * 3 + i).frequency_hz, psd);
+        s.model.PsdComponent(s.state, points[p], stencil, s.pose, i, s.synth.frequency_hz(p * 3 + i), psd);
         s.synth.SetPsd(p * 3 + i, psd);
       }
     }

@@ -39,22 +39,22 @@ class AirSamplerRefreshTest : public testing::ShippedLynxTest {
 // E[c][j][k] = max over the cell's 4 edges along axis j of |S(node + e_j) - S(node)| at term k.
 using EdgeBounds = std::array<std::array<std::vector<double>, 3>, 3>;
 EdgeBounds CellEdgeBounds(const airwake::AirwakeModel& wake, const airwake::WakeState& state, const ship::ShipPose& pose,
-                          const std::array<std::size_t, 3>& cell, const turbulence::TermLayout& layout) {
+                          const std::array<std::size_t, 3>& cell, const std::array<turbulence::TermLayout, 3>& layouts) {
   const airwake::RectilinearGrid& grid = wake.database().grid;
   std::vector<double> node_psd[2][2][2][3];
   for (int dx = 0; dx < 2; ++dx)
     for (int dy = 0; dy < 2; ++dy)
       for (int dz = 0; dz < 2; ++dz) {
         const Vec3d node{grid.axis(0)[cell[0] + dx], grid.axis(1)[cell[1] + dy], grid.axis(2)[cell[2] + dz]};
-        for (int c = 0; c < 3; ++c) {
-          node_psd[dx][dy][dz][c].resize(layout.frequency_hz.size());
-          wake.PsdComponent(state, node, wake.Stencil(node), pose, c, layout.frequency_hz, node_psd[dx][dy][dz][c]);
+        for (int c = 0; c < 3; ++c) {  // each component at its own channel's frequencies
+          node_psd[dx][dy][dz][c].resize(layouts[c].frequency_hz.size());
+          wake.PsdComponent(state, node, wake.Stencil(node), pose, c, layouts[c].frequency_hz, node_psd[dx][dy][dz][c]);
         }
       }
   EdgeBounds e;
   for (int c = 0; c < 3; ++c)
     for (int j = 0; j < 3; ++j) {
-      e[c][j].assign(layout.frequency_hz.size(), 0.0);
+      e[c][j].assign(layouts[c].frequency_hz.size(), 0.0);
       for (int a = 0; a < 2; ++a)
         for (int b = 0; b < 2; ++b) {
           const int lo[3] = {j == 0 ? 0 : a, j == 1 ? 0 : (j == 0 ? a : b), j == 2 ? 0 : b};
@@ -85,7 +85,9 @@ void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::
   const std::size_t steps = 6000;
   const frames::Rotation<double> level = frames::RotationFromEuler321(0.0, 0.0, 0.0);
   const double flap[3] = {0, 0, 0};
-  const turbulence::TermLayout& layout = held.synthesizer()->layout(0);
+  const std::array<turbulence::TermLayout, 3> layouts = {held.synthesizer()->layout(0), held.synthesizer()->layout(1),
+                                                          held.synthesizer()->layout(2)};
+  const turbulence::TermLayout& layout = layouts[0];  // the bands are the same for every channel
   const airwake::WindCondition condition{units::KnotsToMps(held_spec.wind_kt), units::DegToRad(held_spec.beta_deg), 0.0};
   std::map<std::array<std::size_t, 3>, EdgeBounds> bounds;
   Vec3d evaluated_at;
@@ -112,7 +114,7 @@ void CheckHeldAgainstExact(const airwake::AirwakeModel& wake, const rotorcraft::
     const airwake::SpectrumRefresh::CellOf cell = airwake::SpectrumRefresh::Locate(grid, p_S);
     auto found = bounds.find(cell.index);
     if (found == bounds.end())
-      found = bounds.emplace(cell.index, CellEdgeBounds(wake, wake.Resolve(condition, pose), pose, cell.index, layout)).first;
+      found = bounds.emplace(cell.index, CellEdgeBounds(wake, wake.Resolve(condition, pose), pose, cell.index, layouts)).first;
     for (int c = 0; c < 3; ++c) {
       const std::span<const double> ah = held.synthesizer()->amplitudes(c), ae = exact.synthesizer()->amplitudes(c);
       double a_max = 0;
