@@ -42,7 +42,7 @@ TermLayout MakeTermLayout(const SynthesisOptions& options, std::uint64_t seed, s
 
 /// Several channels (points x components) advanced together, one value per channel per step.
 /// Channels given the same Philox slot (identical phases at several points) have the same terms:
-/// they share one layout and one set of phasors, advanced once, each channel keeping its own
+/// they share one set of frequencies and phasors, advanced once, each channel keeping its own
 /// amplitudes (the memory and the work of a point's phasors are then spent once, not per point, and
 /// every channel's value is the one it would have alone, bit for bit). Memory is allocated at
 /// construction only: Step() allocates nothing.
