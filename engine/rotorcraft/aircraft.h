@@ -33,6 +33,15 @@ struct MainRotorParameters {
   RotorQuadrature quadrature;             ///< nodes filled by MakeRotorQuadrature
 };
 
+/// Sets the rotor's quadrature rule and point counts (rotor_quadrature.h) and makes its nodes for
+/// this rotor's radius, root cutout and tip loss (set-up only; those must be set first).
+inline void SetRotorQuadrature(MainRotorParameters& r, RotorQuadrature::RadialRule rule, int azimuth_points, int radial_points) {
+  r.quadrature.radial_rule = rule;
+  r.quadrature.azimuth_points = azimuth_points;
+  r.quadrature.radial_points = radial_points;
+  MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
+}
+
 struct TailRotorParameters {
   bool thrust_to_starboard = false;  ///< which way the tail rotor pushes the tail
   bool top_blade_aft = true;         ///< sense of rotation: the top blade moves aft (else forward)

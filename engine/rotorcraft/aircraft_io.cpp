@@ -242,15 +242,16 @@ Aircraft LoadAircraft(const std::string& path) {
   mr.hub_position_m = Position(r, "hub_position_m");
   mr.shaft_tilt_forward_rad = Degrees(r, "shaft_tilt_forward_deg", -15, 15);
   mr.shaft_tilt_lateral_rad = Degrees(r, "shaft_tilt_lateral_deg", -15, 15);
-  if (r.Has("quadrature")) {  // optional: the default is midpoint 16 x 10 (rotor_quadrature.h)
+  RotorQuadrature quadrature;  // optional: the default is midpoint 16 x 10 (rotor_quadrature.h)
+  if (r.Has("quadrature")) {
     const JsonObject q = r.Object("quadrature");
     q.RejectUnknownKeys({"radial_rule", "azimuth_points", "radial_points"});
-    mr.quadrature.radial_rule = q.Choice("radial_rule", {"midpoint", "gauss"}) == 0 ? RotorQuadrature::RadialRule::kMidpoint
-                                                                                      : RotorQuadrature::RadialRule::kGauss;
-    mr.quadrature.azimuth_points = Integer(q, "azimuth_points", 4, RotorQuadrature::kMaxAzimuthPoints);
-    mr.quadrature.radial_points = Integer(q, "radial_points", 1, RotorQuadrature::kMaxRadialNodes - 1);
+    quadrature.radial_rule = q.Choice("radial_rule", {"midpoint", "gauss"}) == 0 ? RotorQuadrature::RadialRule::kMidpoint
+                                                                                   : RotorQuadrature::RadialRule::kGauss;
+    quadrature.azimuth_points = Integer(q, "azimuth_points", 4, RotorQuadrature::kMaxAzimuthPoints);
+    quadrature.radial_points = Integer(q, "radial_points", 1, RotorQuadrature::kMaxRadialNodes - 1);
   }
-  MakeRotorQuadrature(mr.quadrature, mr.radius_m, mr.root_cutout_m, mr.tip_loss_factor);
+  SetRotorQuadrature(mr, quadrature.radial_rule, quadrature.azimuth_points, quadrature.radial_points);
   if (mr.hinge_offset_m > 0 && mr.blade_first_mass_moment_kgm == 0)
     throw InputError(r.FieldWhere("blade_first_mass_moment_kgm"), "0", "must be > 0 with a hinge offset (it carries the hub moment)");
   // The flap frequency must suit the trial's RK4 step (<= 0.02 s): lambda_beta Omega dt well below 2.8.

@@ -56,10 +56,8 @@ void OverrideQuadrature(const std::string& text, rotorcraft::MainRotorParameters
       azimuth < 4 || azimuth > rotorcraft::RotorQuadrature::kMaxAzimuthPoints || radial < 1 ||
       radial > rotorcraft::RotorQuadrature::kMaxRadialNodes - 1)
     throw InputError("--quadrature", text, "must be gauss:AxR or midpoint:AxR with 4 <= A <= 64 azimuth and 1 <= R <= 16 radial points");
-  rotor.quadrature.radial_rule = rule == "gauss" ? rotorcraft::RotorQuadrature::RadialRule::kGauss : rotorcraft::RotorQuadrature::RadialRule::kMidpoint;
-  rotor.quadrature.azimuth_points = azimuth;
-  rotor.quadrature.radial_points = radial;
-  rotorcraft::MakeRotorQuadrature(rotor.quadrature, rotor.radius_m, rotor.root_cutout_m, rotor.tip_loss_factor);
+  rotorcraft::SetRotorQuadrature(rotor, rule == "gauss" ? rotorcraft::RotorQuadrature::RadialRule::kGauss : rotorcraft::RotorQuadrature::RadialRule::kMidpoint,
+                                 azimuth, radial);
 }
 
 // A batch of `trials` lanes from one 40 kt trim, each lane's air offset a little so that no two lanes
@@ -95,16 +93,24 @@ struct Timing {
   kernels::RotorcraftBatch result;
 };
 
-Timing TimeBatch(const rotorcraft::Aircraft& aircraft, const kernels::RotorcraftBatch& start, int steps, bool scalar) {
-  Timing t;
+// [s] the shortest of three runs of `run` (the machine is shared: the fastest run is the least disturbed).
+template <typename Run>
+double BestOfThree(Run&& run) {
   double best = 1e300;
   for (int repeat = 0; repeat < 3; ++repeat) {
-    kernels::RotorcraftBatch b = start;
     const auto t0 = std::chrono::steady_clock::now();
-    kernels::AdvanceRotorcraftBatch(aircraft, b, 0.01, steps, scalar);
+    run();
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    t.result = std::move(b);
   }
+  return best;
+}
+
+Timing TimeBatch(const rotorcraft::Aircraft& aircraft, const kernels::RotorcraftBatch& start, int steps, bool scalar) {
+  Timing t;
+  const double best = BestOfThree([&] {
+    t.result = start;
+    kernels::AdvanceRotorcraftBatch(aircraft, t.result, 0.01, steps, scalar);
+  });
   t.trial_steps_per_s = static_cast<double>(start.trials) * steps / best;
   return t;
 }
@@ -134,16 +140,13 @@ ClosedLoop FlyClosedLoop(const trial::TrialSpec& base, const airwake::AirwakeMod
   options.scalar_kernel = scalar;
   const std::size_t width = static_cast<std::size_t>(kernels::RotorcraftBatchWidth());
   ClosedLoop c;
-  for (int repeat = 0; repeat < 3; ++repeat) {
-    std::vector<trial::TrialResult> results;
-    const auto t0 = std::chrono::steady_clock::now();
+  c.seconds = BestOfThree([&] {
+    c.results.clear();
     for (std::size_t first = 0; first < specs.size(); first += width) {
       const std::span<const trial::TrialSpec> batch(specs.data() + first, std::min(width, specs.size() - first));
-      for (trial::TrialResult& r : trial::RunTrialBatch(batch, wake, aircraft, options)) results.push_back(std::move(r));
+      for (trial::TrialResult& r : trial::RunTrialBatch(batch, wake, aircraft, options)) c.results.push_back(std::move(r));
     }
-    c.seconds = std::min(c.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    c.results = std::move(results);
-  }
+  });
   return c;
 }
 

@@ -155,11 +155,26 @@ std::size_t RecoverJournalFile(const std::string& path, const std::string& heade
 
 }  // namespace
 
-std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& c, const RunInfo& info) {
-  const std::string header = JournalHeader(c, info);
+namespace {
+
+// Every journal file of the run (one per rank of an MPI run) into `rows`, the first record of a
+// trial kept; returns the valid bytes of the file named `own` (0 when absent or unnamed).
+std::size_t RecoverJournals(const std::string& dir, const std::string& header, const StudyContext& c, std::vector<TrialRow>& rows,
+                            const std::string& own = "") {
   std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
+  std::size_t own_bytes = 0;
+  for (const std::string& file : JournalFiles(dir)) {
+    const std::size_t valid = RecoverJournalFile(file, header, c, seen, rows);
+    if (fs::path(file).filename() == own) own_bytes = valid;
+  }
+  return own_bytes;
+}
+
+}  // namespace
+
+std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& c, const RunInfo& info) {
   std::vector<TrialRow> rows;
-  for (const std::string& path : JournalFiles(dir)) RecoverJournalFile(path, header, c, seen, rows);
+  RecoverJournals(dir, JournalHeader(c, info), c, rows);
   return rows;
 }
 
@@ -174,15 +189,8 @@ Journal::Journal(const std::string& dir, const StudyContext& c, const RunInfo& i
   fs::create_directories(dir);
   const std::string path = (fs::path(dir) / file_name).string();
   const std::string header = JournalHeader(c, info);
-  std::size_t keep = 0;  // bytes of this journal's own file that hold its header and whole records
-  if (resume) {
-    // Every journal of the run (one per rank of an MPI run); this one's torn tail is cut below.
-    std::vector<bool> seen(c.cells.size() * c.study.trials_per_cell, false);
-    for (const std::string& file : JournalFiles(dir)) {
-      const std::size_t valid = RecoverJournalFile(file, header, c, seen, recovered_);
-      if (fs::path(file).filename() == file_name) keep = valid;
-    }
-  }
+  // Bytes of this journal's own file that hold its header and whole records: its torn tail is cut below.
+  const std::size_t keep = resume ? RecoverJournals(dir, header, c, recovered_, file_name) : 0;
   if (after_reading) after_reading();
   if (resume && fs::exists(path)) fs::resize_file(path, keep);
   const bool fresh = !resume || keep == 0;  // a new file, or one that held no whole header

@@ -30,7 +30,7 @@ rotorcraft::Aircraft MakeTestAircraft() {
   r.polar_inertia_kgm2 = 10000;
   r.hub_position_m = {0.425, 0.0, -1.697};
   r.shaft_tilt_forward_rad = DegToRad(3);
-  MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
+  rotorcraft::SetRotorQuadrature(r, rotorcraft::RotorQuadrature::RadialRule::kMidpoint, 16, 10);
   auto& t = a.tail_rotor;
   t.thrust_to_starboard = true;
   t.top_blade_aft = true;

@@ -28,11 +28,7 @@ namespace {
 const std::string kRoot = DECKWAKE_SOURCE_DIR;
 
 rotorcraft::Aircraft WithGauss(rotorcraft::Aircraft a) {
-  rotorcraft::RotorQuadrature& q = a.main_rotor.quadrature;
-  q.radial_rule = rotorcraft::RotorQuadrature::RadialRule::kGauss;
-  q.azimuth_points = 8;
-  q.radial_points = 5;
-  rotorcraft::MakeRotorQuadrature(q, a.main_rotor.radius_m, a.main_rotor.root_cutout_m, a.main_rotor.tip_loss_factor);
+  rotorcraft::SetRotorQuadrature(a.main_rotor, rotorcraft::RotorQuadrature::RadialRule::kGauss, 8, 5);
   return a;
 }
 

@@ -23,7 +23,7 @@ MainRotorParameters IdealRotor() {
   r.twist_rad = -0.2;
   r.tip_loss_factor = 1.0;
   r.omega_rad_s = 27;
-  MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
+  SetRotorQuadrature(r, RotorQuadrature::RadialRule::kMidpoint, 16, 10);
   return r;
 }
 
@@ -48,10 +48,7 @@ TEST(MainRotor, HoverThrustMatchesBladeElementTheory) {
   const double sigma = r.blade_count * r.chord_m / (units::kPi * r.radius_m);
   for (const auto rule : {RotorQuadrature::RadialRule::kMidpoint, RotorQuadrature::RadialRule::kGauss}) {
     const bool gauss = rule == RotorQuadrature::RadialRule::kGauss;
-    r.quadrature.radial_rule = rule;
-    r.quadrature.azimuth_points = gauss ? 8 : 16;
-    r.quadrature.radial_points = gauss ? 5 : 10;
-    MakeRotorQuadrature(r.quadrature, r.radius_m, r.root_cutout_m, r.tip_loss_factor);
+    SetRotorQuadrature(r, rule, gauss ? 8 : 16, gauss ? 5 : 10);
     for (double theta0 : {0.3, 0.4}) {
       const double lambda = 0.04;
       const RotorOutput<double> out = EvaluateMainRotor(r, Hover(theta0, lambda));
