@@ -57,23 +57,24 @@ struct ReferenceFrame {
 // flight area (above the sea and within 1 km of the ship).
 std::optional<std::pair<TrialStatus, std::string>> EndOfTrial(const StateVector<double>& x, const Aircraft& aircraft,
                                                               const AirSampler& sampler, const airwake::ShipGeometry& g, double t) {
-  const std::string at = " at t = " + std::to_string(t) + " s";
+  // The message's time, formatted only for a trial that ends (this runs after every step).
+  const auto at = [t] { return " at t = " + std::to_string(t) + " s"; };
   for (double v : x)
-    if (!std::isfinite(v)) return std::pair{TrialStatus::kDiverged, "non-finite state" + at};
+    if (!std::isfinite(v)) return std::pair{TrialStatus::kDiverged, "non-finite state" + at()};
   const Vec3d euler = Euler321FromQuaternion(&x[state::kQuaternion]);
   if (std::abs(euler.x) > units::DegToRad(90) || std::abs(euler.y) > units::DegToRad(80))
-    return std::pair{TrialStatus::kDiverged, "attitude beyond 90 deg roll or 80 deg pitch" + at};
+    return std::pair{TrialStatus::kDiverged, "attitude beyond 90 deg roll or 80 deg pitch" + at()};
   const double omega_ratio = x[state::kRotorSpeed] / aircraft.main_rotor.omega_rad_s;
-  if (omega_ratio < 0.5 || omega_ratio > 1.3) return std::pair{TrialStatus::kDiverged, "rotor speed outside 50-130 % of nominal" + at};
+  if (omega_ratio < 0.5 || omega_ratio > 1.3) return std::pair{TrialStatus::kDiverged, "rotor speed outside 50-130 % of nominal" + at()};
   const ship::ShipPose pose = sampler.Pose(t);
   const Vec3d p_W{x[state::kPosition], x[state::kPosition + 1], x[state::kPosition + 2]};
   const Vec3d p_S = pose.R_WS.Transpose() * (p_W - sampler.ShipOrigin_W(t, pose));
   const bool over_deck = p_S.x <= g.hangar_face_x_m && p_S.x >= g.hangar_face_x_m - g.deck_length_m && std::abs(p_S.y) <= 0.5 * g.beam_m;
   if (over_deck && -p_S.z < aircraft.cg_height_above_gear_m)
     return std::pair{TrialStatus::kDeckContact, "CG " + std::to_string(-p_S.z) + " m above the deck, under the gear height " +
-                                                    std::to_string(aircraft.cg_height_above_gear_m) + " m" + at};
-  if (-p_W.z < 0) return std::pair{TrialStatus::kLeftArea, "below the sea" + at};
-  if (std::hypot(p_S.x, p_S.y) > 1000) return std::pair{TrialStatus::kLeftArea, "beyond 1 km from the ship" + at};
+                                                    std::to_string(aircraft.cg_height_above_gear_m) + " m" + at()};
+  if (-p_W.z < 0) return std::pair{TrialStatus::kLeftArea, "below the sea" + at()};
+  if (std::hypot(p_S.x, p_S.y) > 1000) return std::pair{TrialStatus::kLeftArea, "beyond 1 km from the ship" + at()};
   return std::nullopt;
 }
 

@@ -11,6 +11,7 @@
 #include "engine/rotorcraft/aircraft_io.h"
 #include "fits/band_rms.h"
 #include "fits/pilot_gain_synthesis.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/shipped_lynx_fixture.h"
 #include "tests/support/temporary_directory.h"
 #include "tests/support/test_database.h"
@@ -422,6 +423,63 @@ TEST_F(FlightTrialTest, ABatchGivesEveryTrialTheResultItHasFlownAlone) {
   }
   // The trials differ from each other (the comparison is not between copies of one flight).
   EXPECT_NE(batch[0].metrics->rms_position_error_m, batch[2].metrics->rms_position_error_m);
+}
+
+TEST_F(FlightTrialTest, TheStepLoopAllocatesNothing) {
+  // DESIGN.md: no heap allocation inside a step. With no history recorded, a trial's allocations
+  // (set-up, trim, pilot, result) do not grow with its length: 300 steps allocate exactly as often as
+  // 100 (75 as 25 for filters), for both couplings, both turbulence methods and their phases, and a rolling ship (the
+  // spectrum refresh). Cosines: the piloted deck hover in the shipped wake; filters: the filtered
+  // test database (with a correlation model for the correlated phase), controls held.
+  const airwake::AirwakeModel shipped(*db_);
+  testing::TemporaryDirectory dir;
+  airwake::ShipDatabase filtered_db = testing::LoadFilteredTestDatabase(dir.Sub("db"));
+  for (airwake::Configuration& c : filtered_db.configurations) {
+    c.correlation.emplace();
+    for (auto& row : c.correlation->model.length_m) row = {8.0, 8.0, 8.0};
+  }
+  const airwake::AirwakeModel filtered(filtered_db);
+  const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(*aircraft_).schedule;
+  TrialOptions options;
+  options.gains = &gains;
+  options.record_samples = false;
+  using Method = turbulence::TurbulenceMethod;
+  const std::pair<Method, TurbulencePhase> syntheses[] = {
+      {Method::kCosines, TurbulencePhase::kIdentical}, {Method::kCosines, TurbulencePhase::kIndependent},
+      {Method::kCosines, TurbulencePhase::kConvected}, {Method::kFilters, TurbulencePhase::kIdentical},
+      {Method::kFilters, TurbulencePhase::kConvected}, {Method::kFilters, TurbulencePhase::kCorrelated}};
+  for (const auto& [method, phase] : syntheses)
+    for (const Coupling coupling : {Coupling::kMassPoint, Coupling::kMultiElement})
+      for (const bool rolling : {false, true}) {
+        if (coupling == Coupling::kMassPoint && phase != TurbulencePhase::kIdentical) continue;  // one point: one phase
+        TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+        if (method == Method::kFilters) {
+          s = Spec(coupling);
+          s.wind_kt = 40;
+          s.beta_deg = 10;
+          s.start_S_m = {-6, 0, -8};
+        }
+        s.coupling = coupling;
+        s.turbulence_method = method;
+        s.phase = phase;
+        s.turbulence_terms = 32;
+        if (rolling) s.ship_motion = ship::ShipMotion::FromSinusoids({{ship::Dof::kRoll, units::DegToRad(2.0), 8.0, 0.0}});
+        const airwake::AirwakeModel& wake = method == Method::kFilters ? filtered : shipped;
+        long allocations[2];
+        for (int run = 0; run < 2; ++run) {
+          // The open-loop filter trials leave the rotor-speed band after about 0.8 s: fly them shorter.
+          s.duration_s = (run ? 3.0 : 1.0) * (method == Method::kFilters ? 0.25 : 1.0);
+          const long before = testing::AllocationCount();
+          const TrialResult r = RunTrial(s, wake, *aircraft_, options);
+          allocations[run] = testing::AllocationCount() - before;
+          ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.reason << " (method " << static_cast<int>(method) << " phase "
+                                                       << static_cast<int>(phase) << " coupling " << static_cast<int>(coupling)
+                                                       << " rolling " << rolling << ")";
+        }
+        EXPECT_GT(allocations[0], 0);  // the counter counts
+        EXPECT_EQ(allocations[1], allocations[0]) << "method " << static_cast<int>(method) << " phase " << static_cast<int>(phase)
+                                                  << " coupling " << static_cast<int>(coupling) << " rolling " << rolling;
+      }
 }
 
 TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
