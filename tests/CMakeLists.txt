@@ -51,4 +51,9 @@ if(DECKWAKE_BUILD_BENCHMARKS)
   add_executable(deckwake_bench benchmarks/wake_query_benchmark.cpp benchmarks/rotorcraft_step_benchmark.cpp benchmarks/pilot_step_benchmark.cpp benchmarks/study_benchmark.cpp support/test_database.cpp support/temporary_directory.cpp support/test_aircraft.cpp)
   target_link_libraries(deckwake_bench PRIVATE deckwake_studies benchmark::benchmark)
   target_compile_definitions(deckwake_bench PRIVATE DECKWAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The flop counter's probe (benchmarks/count_flops.py): linked without PIE so that callgrind's
+  # instruction addresses are objdump's.
+  add_executable(deckwake_flop_probe benchmarks/flop_probe.cpp)
+  target_link_libraries(deckwake_flop_probe PRIVATE deckwake_studies)
+  target_link_options(deckwake_flop_probe PRIVATE -no-pie)
 endif()

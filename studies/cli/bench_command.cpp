@@ -6,7 +6,9 @@
 //    turbulence at the trial's coupling and term count, the pilot, the model step, the metrics; once
 //    at the file's coupling and once mass-point; the trims timed apart (a run of no steps);
 //  - model only: the rotorcraft model's RK4 steps in the batch, mass-point and multi-element air.
-// With the lane width, the rotor quadrature and the bytes each trial holds. The two builds must agree
+// With the lane width, the rotor quadrature, the bytes each trial holds, and one core's measured FP64
+// peak (kernels/fp64_peak.h: the denominator of the fraction of peak, with the FLOP counts of
+// tests/benchmarks/count_flops.py). The two builds must agree
 // bit for bit (the kernel's state, and every closed-loop trial's metrics; the command fails
 // otherwise). Wall-clock timing of whole runs, best of three: a benchmark, never a test.
 #include <algorithm>
@@ -22,6 +24,7 @@
 #include "engine/rotorcraft/main_rotor.h"
 #include "fits/trim.h"
 #include "engine/airwake/database_io.h"
+#include "kernels/fp64_peak.h"
 #include "kernels/rotorcraft_batch.h"
 #include "studies/trial/flight_trial.h"
 #include "studies/trial/trial_spec.h"
@@ -244,6 +247,12 @@ int RunBench(const BenchOptions& o) {
     model[multi ? "multi_element_air" : "mass_point_air"] = c;
   }
   j["model_only"] = model;
+  const kernels::Fp64Peak peak = kernels::MeasureFp64Peak(1.0);
+  nlohmann::ordered_json p;
+  p["add_multiply_gflops"] = 1e-9 * peak.add_multiply_flops_per_s;
+  if (peak.fused_flops_per_s) p["fused_multiply_add_gflops"] = 1e-9 * *peak.fused_flops_per_s;
+  else p["fused_multiply_add_gflops"] = nullptr;
+  j["fp64_peak_per_core"] = p;
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -267,6 +276,10 @@ int RunBench(const BenchOptions& o) {
                   c["simd_trial_steps_per_s"].get<double>(), c["simd_us_per_trial_step"].get<double>(), c["simd_over_scalar"].get<double>(),
                   c["bit_identical"].get<bool>() ? "bit-identical" : "DIFFERENT");
     }
+    std::printf("  FP64 peak of one core at %d lanes (measured): %.1f GFLOP/s adds and multiplies (the kernels' uncontracted code)", width,
+                p["add_multiply_gflops"].get<double>());
+    if (peak.fused_flops_per_s) std::printf(", %.1f GFLOP/s fused multiply-adds\n", p["fused_multiply_add_gflops"].get<double>());
+    else std::printf(", no fused multiply-add in this instruction set\n");
   }
   if (!identical) {
     std::fprintf(stderr, "deckwake bench: the SIMD path differs from the scalar build (a defect)\n");

@@ -1,0 +1,87 @@
+#include "kernels/fp64_peak.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "engine/core/pack.h"
+
+#if defined(__AVX512F__) || (defined(__AVX__) && defined(__FMA__))
+#include <immintrin.h>
+#define DECKWAKE_HAS_FMA 1
+#endif
+
+namespace deckwake::kernels {
+namespace {
+
+using Lanes = simd::Pack<kNativeLanes>;
+using Vec = Lanes::Vec;
+// Independent dependency chains per loop: more than the FMA units times their latency (2 x 4 on the
+// cores seen here), so that throughput, not latency, bounds the loop.
+constexpr int kChains = 16;
+constexpr long kIterations = 1 << 20;
+
+// [s] the shortest of three timed chunks of `body`, which runs kIterations iterations.
+template <typename Body>
+double ShortestChunk(double seconds, Body&& body) {
+  double best = 1e300, spent = 0;
+  for (int chunk = 0; chunk < 3 || spent < seconds; ++chunk) {
+    const auto t0 = std::chrono::steady_clock::now();
+    body();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, t);
+    spent += t;
+    if (chunk > 1000) break;
+  }
+  return best;
+}
+
+// Keeps a result alive so that the compiler cannot drop the loop that made it.
+void Sink(const Vec& v) {
+  volatile double sink = 0;
+  for (int i = 0; i < kNativeLanes; ++i) sink = sink + v[i];
+}
+
+}  // namespace
+
+Fp64Peak MeasureFp64Peak(double seconds) {
+  Fp64Peak peak;
+  const double chunk_flops = static_cast<double>(kIterations) * kChains * kNativeLanes;
+  // Half the chains multiply by a factor just under one, half add a small constant: the values stay
+  // normal over any number of iterations (0.9999999^2^20 = 0.90).
+  const double add_multiply_s = ShortestChunk(seconds / 2, [] {
+    Vec x[kChains];
+    for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
+    const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
+    for (long i = 0; i < kIterations; ++i) {
+      for (int c = 0; c < kChains / 2; ++c) x[c] = x[c] * m;
+      for (int c = kChains / 2; c < kChains; ++c) x[c] = x[c] + a;
+    }
+    Vec s = x[0];
+    for (int c = 1; c < kChains; ++c) s = s + x[c];
+    Sink(s);
+  });
+  peak.add_multiply_flops_per_s = chunk_flops / add_multiply_s;
+#if defined(DECKWAKE_HAS_FMA)
+  // x <- x m + a converges to a / (1 - m) = 0.01 and stays there: normal values throughout.
+  const double fused_s = ShortestChunk(seconds / 2, [] {
+    Vec x[kChains];
+    for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
+    const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
+    for (long i = 0; i < kIterations; ++i)
+      for (int c = 0; c < kChains; ++c) {
+#if defined(__AVX512F__)
+        x[c] = (Vec)_mm512_fmadd_pd((__m512d)x[c], (__m512d)m, (__m512d)a);  // NOLINT: vector casts
+#else
+        x[c] = (Vec)_mm256_fmadd_pd((__m256d)x[c], (__m256d)m, (__m256d)a);  // NOLINT: vector casts
+#endif
+      }
+    Vec s = x[0];
+    for (int c = 1; c < kChains; ++c) s = s + x[c];
+    Sink(s);
+  });
+  peak.fused_flops_per_s = 2 * chunk_flops / fused_s;
+#endif
+  return peak;
+}
+
+}  // namespace deckwake::kernels
