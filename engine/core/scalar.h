@@ -2,8 +2,10 @@
 // Helpers for physics templated on the scalar type (double, ceres::Jet, a SIMD pack of trials,
 // later CUDA): the value of a scalar for table look-ups, and branch-free comparisons and selections
 // that work lane by lane for packs (engine/core/pack.h), so that one source serves every type.
+#include <array>
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 #include "engine/core/interpolation.h"
 
@@ -104,22 +106,59 @@ T SignOf(const T& x) {
   return Select(LessThan(x, 0.0), T(-1), T(1));
 }
 
-/// Linear interpolation of a table at a (possibly differentiable) abscissa: the segment is chosen on
-/// the value (per lane for packs), the interpolation carries the derivative. Clamped at the ends.
+/// Linear interpolation of tables that share one axis x at one (possibly differentiable) abscissa
+/// `at`: the segment is found once, on the value (per lane for packs), and serves every table looked
+/// up (a gain schedule's many gains); the interpolation carries the derivative. Clamped at the ends.
+/// Holds references to x and copies at; use it while x lives.
+template <typename T>
+class TableLookup {
+ public:
+  TableLookup(const std::vector<double>& x, const T& at) : x_(x), at_(at) {
+    if constexpr (kIsPack<T>) {
+      for (int i = 0; i < T::kLanes; ++i) segment_[static_cast<std::size_t>(i)] = Segment(at.v[i]);
+    } else {
+      segment_[0] = Segment(ValueOf(at));
+    }
+  }
+  /// y at `at` (y has x's length).
+  T operator()(const std::vector<double>& y) const {
+    if constexpr (kIsPack<T>) {
+      T r;
+      for (int i = 0; i < T::kLanes; ++i) r.v[i] = Interpolate(y, segment_[static_cast<std::size_t>(i)], at_.v[i]);
+      return r;
+    } else {
+      return Interpolate(y, segment_[0], at_);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kLanes = [] {
+    if constexpr (kIsPack<T>) return static_cast<std::size_t>(T::kLanes);
+    else return std::size_t{1};
+  }();
+  static constexpr std::ptrdiff_t kBelow = -1, kAbove = -2;  // clamped to the first or last value
+  std::ptrdiff_t Segment(double v) const {
+    if (v <= x_.front()) return kBelow;
+    if (v >= x_.back()) return kAbove;
+    return static_cast<std::ptrdiff_t>(LocateOnAxis(x_, v).cell);
+  }
+  template <typename S>
+  S Interpolate(const std::vector<double>& y, std::ptrdiff_t segment, const S& at) const {
+    if (segment == kBelow) return S(y.front());
+    if (segment == kAbove) return S(y.back());
+    const auto c = static_cast<std::size_t>(segment);
+    const double slope = (y[c + 1] - y[c]) / (x_[c + 1] - x_[c]);
+    return S(y[c]) + S(slope) * (at - S(x_[c]));
+  }
+  const std::vector<double>& x_;
+  T at_;
+  std::array<std::ptrdiff_t, kLanes> segment_{};
+};
+
+/// One table's value at `at` (TableLookup for a single table).
 template <typename T>
 T TableAt(const std::vector<double>& x, const std::vector<double>& y, const T& at) {
-  if constexpr (kIsPack<T>) {
-    T r;
-    for (int i = 0; i < T::kLanes; ++i) r.v[i] = TableAt(x, y, at.v[i]);
-    return r;
-  } else {
-    const double v = ValueOf(at);
-    if (v <= x.front()) return T(y.front());
-    if (v >= x.back()) return T(y.back());
-    const AxisPosition p = LocateOnAxis(x, v);
-    const double slope = (y[p.cell + 1] - y[p.cell]) / (x[p.cell + 1] - x[p.cell]);
-    return T(y[p.cell]) + T(slope) * (at - T(x[p.cell]));
-  }
+  return TableLookup<T>(x, at)(y);
 }
 
 }  // namespace deckwake
