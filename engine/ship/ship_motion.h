@@ -40,6 +40,9 @@ class ShipMotion {
   ShipPose PoseAt(double t_s, double deck_height_m, double extra_roll_rad = 0.0) const;
   /// True when the ship does not move (no sinusoid of nonzero amplitude, no time history).
   bool IsStatic() const;
+  /// True when there is no motion at all (no sinusoid, no time history): PoseAt then gives the same
+  /// pose at every time, bit for bit (a zero-amplitude sinusoid can still flip the sign of a zero).
+  bool IsAbsent() const { return sinusoids_.empty() && times_s_.empty(); }
   /// [s] last time the motion is defined for (infinity for sinusoids).
   double end_time_s() const;
 

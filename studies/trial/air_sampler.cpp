@@ -33,6 +33,9 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
   point_count_ = spec.coupling == Coupling::kMultiElement ? kElementPointCount : 1;
+  // Without ship motion the pose is computed once (a trial asks for it several times a step).
+  if (spec.ship_motion.IsAbsent()) fixed_pose_ = spec.ship_motion.PoseAt(0, wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
+  shaft_down_B_ = HubToBody(aircraft.main_rotor) * Vec3d{0, 0, 1};
   // The interval rule is there for the ship's motion (spectrum_refresh.h): on a ship at rest the
   // wake at a point fixed in S does not change, and only the point's own move brings a refresh.
   airwake::SpectrumRefreshOptions refresh = spec.spectrum_refresh;
@@ -214,7 +217,7 @@ AirAtElements<double> AirSampler::Assemble(const std::array<Vec3d, kElementPoint
   a.tail_rotor_W = air_W[kTailRotorPoint];
   a.main_rotor_hub_W = air_W[kHubPoint];
   // Disc-normal air velocities (positive down along the shaft) -> inflow perturbation.
-  const Vec3d shaft_down_W = R_WB * (HubToBody(aircraft_.main_rotor) * Vec3d{0, 0, 1});
+  const Vec3d shaft_down_W = R_WB * shaft_down_B_;
   double w_disk[4];
   for (int k = 0; k < 4; ++k) w_disk[k] = Dot(air_W[kDisk0 + k], shaft_down_W);
   const std::array<double, 3> v_sh =

@@ -26,6 +26,7 @@ class AirSampler {
   AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake, const rotorcraft::Aircraft& aircraft);
 
   ship::ShipPose Pose(double t) const {
+    if (fixed_pose_) return *fixed_pose_;
     return spec_.ship_motion.PoseAt(t, wake_.database().geometry.deck_height_m, units::DegToRad(spec_.phi_deg));
   }
   /// The deck's mean pose (no ship motion; the static bank kept): the frame a pilot holds station in.
@@ -88,6 +89,8 @@ class AirSampler {
   const airwake::AirwakeModel& wake_;
   const rotorcraft::Aircraft& aircraft_;
   airwake::WindCondition condition_;
+  std::optional<ship::ShipPose> fixed_pose_;  ///< the pose at every time, when the trial has no ship motion
+  Vec3d shaft_down_B_;                         ///< the main rotor's shaft, down, in B
   int point_count_ = 1;
   std::optional<turbulence::CosineSynthesizer> synth_;
   std::optional<airwake::FilterTurbulence> filters_;  ///< turbulence.method "filters" instead of synth_
