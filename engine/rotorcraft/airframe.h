@@ -56,9 +56,11 @@ ElementLoads<T> EvaluateFuselage(const FuselageParameters& f, const Vec3<T>& air
   const T alpha = math::Atan2(v_r.z, abs(v_r.x));
   const T beta = math::Asin(v_r.y / speed);
   const T q = T(0.5 * kSeaLevelDensity_kg_m3) * speed2;
-  const T drag = TableAt(f.alpha_rad, f.drag_m2, alpha) + TableAt(f.beta_rad, f.drag_increment_m2, beta);
-  const T lift = TableAt(f.alpha_rad, f.lift_m2, alpha);
-  const T side = TableAt(f.beta_rad, f.side_m2, beta);
+  // Each table axis searched once for the coefficients tabulated on it.
+  const TableLookup<T> at_alpha(f.alpha_rad, alpha), at_beta(f.beta_rad, beta);
+  const T drag = at_alpha(f.drag_m2) + at_beta(f.drag_increment_m2);
+  const T lift = at_alpha(f.lift_m2);
+  const T side = at_beta(f.side_m2);
   // Wind axes: x_w along v_r, z_w perpendicular to it in the plane of symmetry (lift is along -z_w).
   const Vec3<T> x_w = (T(1) / speed) * v_r;
   const T xz = math::Sqrt(v_r.x * v_r.x + v_r.z * v_r.z + T(1e-12));
@@ -66,8 +68,7 @@ ElementLoads<T> EvaluateFuselage(const FuselageParameters& f, const Vec3<T>& air
   const Vec3<T> y_w = Cross(z_w, x_w);
   ElementLoads<T> out;
   out.force_B = q * (-drag * x_w - lift * z_w + side * y_w);
-  out.moment_B = q * Vec3<T>{TableAt(f.beta_rad, f.roll_m3, beta), TableAt(f.alpha_rad, f.pitch_m3, alpha),
-                             TableAt(f.beta_rad, f.yaw_m3, beta)};
+  out.moment_B = q * Vec3<T>{at_beta(f.roll_m3), at_alpha(f.pitch_m3), at_beta(f.yaw_m3)};
   return SelectLoads<T>(moving, out);
 }
 
