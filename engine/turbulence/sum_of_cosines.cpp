@@ -10,6 +10,21 @@
 #include "engine/turbulence/cosine_recurrence.h"
 
 namespace deckwake::turbulence {
+namespace {
+
+// The synthesiser's step for doubles, compiled for each x86-64 vector width and picked at load time
+// for the CPU it runs on (GCC function multiversioning): the phasor rotation is elementwise, so every
+// width gives the same bits (no contraction, cmake/DeckwakeCompilerFlags.cmake), and the sum keeps
+// its term order. The rest of engine/ stays at the baseline instruction set.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("default", "avx2", "avx512f")))
+#endif
+double SumAndAdvance(std::size_t n, const double* amplitude, double* cos_state, double* sin_state, const double* cos_step,
+                     const double* sin_step) {
+  return CosineSumAndAdvance(n, amplitude, cos_state, sin_state, cos_step, sin_step);
+}
+
+}  // namespace
 
 void ValidateSynthesisOptions(const SynthesisOptions& o, const std::string& where) {
   auto num = [](double v) { return std::to_string(v); };
@@ -111,7 +126,7 @@ void CosineSynthesizer::Step(std::span<double> out) {
     const std::vector<std::size_t>& channels = channels_of_[g];
     // A group's other channels read the phasors before its first one advances them.
     for (std::size_t k = 1; k < channels.size(); ++k) out[channels[k]] = CosineSum(n, &amplitude_[channels[k] * n], &cos_state_[o]);
-    out[channels[0]] = CosineSumAndAdvance(n, &amplitude_[channels[0] * n], &cos_state_[o], &sin_state_[o], &cos_step_[o], &sin_step_[o]);
+    out[channels[0]] = SumAndAdvance(n, &amplitude_[channels[0] * n], &cos_state_[o], &sin_state_[o], &cos_step_[o], &sin_step_[o]);
   }
   ++step_;
   if (step_ % options_.resync_interval == 0) Resync();
