@@ -33,8 +33,12 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
   point_count_ = spec.coupling == Coupling::kMultiElement ? kElementPointCount : 1;
-  // Without ship motion the pose is computed once (a trial asks for it several times a step).
-  if (spec.ship_motion.IsAbsent()) fixed_pose_ = spec.ship_motion.PoseAt(0, wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
+  // Without ship motion the pose and the wake state it resolves to are computed once (a trial asks
+  // for the pose several times a step).
+  if (spec.ship_motion.IsAbsent()) {
+    fixed_pose_ = spec.ship_motion.PoseAt(0, wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
+    fixed_state_ = wake.Resolve(condition_, *fixed_pose_);
+  }
   shaft_down_B_ = HubToBody(aircraft.main_rotor) * Vec3d{0, 0, 1};
   // The interval rule is there for the ship's motion (spectrum_refresh.h): on a ship at rest the
   // wake at a point fixed in S does not change, and only the point's own move brings a refresh.
@@ -108,7 +112,7 @@ AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, co
   m.t_s = t;
   m.points_B = ElementPointsB(aircraft_, flap);
   m.pose = Pose(t);
-  m.state = wake_.Resolve(condition_, m.pose);  // quasi-static bank
+  m.state = fixed_state_ ? *fixed_state_ : wake_.Resolve(condition_, m.pose);  // quasi-static bank
   const Vec3d origin_W = ShipOrigin_W(t, m.pose);
   const frames::Rotation<double> R_SW = m.pose.R_WS.Transpose();
   for (int p = 0; p < point_count_; ++p) {

@@ -90,6 +90,7 @@ class AirSampler {
   const rotorcraft::Aircraft& aircraft_;
   airwake::WindCondition condition_;
   std::optional<ship::ShipPose> fixed_pose_;  ///< the pose at every time, when the trial has no ship motion
+  std::optional<airwake::WakeState> fixed_state_;  ///< the wake state for it
   Vec3d shaft_down_B_;                         ///< the main rotor's shaft, down, in B
   int point_count_ = 1;
   std::optional<turbulence::CosineSynthesizer> synth_;
