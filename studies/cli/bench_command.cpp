@@ -8,9 +8,9 @@
 //  - model only: the rotorcraft model's RK4 steps in the batch, mass-point and multi-element air.
 // With the lane width, the rotor quadrature, the bytes each trial holds, and one core's measured FP64
 // peak (kernels/fp64_peak.h: the denominator of the fraction of peak, with the FLOP counts of
-// tests/benchmarks/count_flops.py). The two builds must agree
-// bit for bit (the kernel's state, and every closed-loop trial's metrics; the command fails
-// otherwise). Wall-clock timing of whole runs, best of three: a benchmark, never a test.
+// tests/benchmarks/count_flops.py). The two builds must agree bit for bit (the kernel's state, and
+// every closed-loop trial's metrics; the command fails otherwise). Wall-clock timing of whole runs,
+// best of three: a benchmark, never a test.
 #include <algorithm>
 #include <bit>
 #include <chrono>

@@ -421,6 +421,15 @@ TEST(DeckwakeCli, BenchAgreesBitForBitAndStatesWhatItRan) {
     EXPECT_GT(c["simd_trial_steps_per_s"].get<double>(), 0);
   }
   EXPECT_TRUE(j["model_only"]["multi_element_air"]["bit_identical"].get<bool>());
+  // One core's measured peak: a rate (its size is not checked), the fused one where the ISA has FMA.
+  EXPECT_GT(j["fp64_peak_per_core"]["add_multiply_gflops"].get<double>(), 0);
+  const std::string isa = j["isa"];
+  if (isa == "avx512") {
+    EXPECT_GT(j["fp64_peak_per_core"]["fused_multiply_add_gflops"].get<double>(), 0);
+  }
+  if (isa == "sse2" || isa == "portable") {
+    EXPECT_TRUE(j["fp64_peak_per_core"]["fused_multiply_add_gflops"].is_null());
+  }
   const Result bad = RunDeckwake("bench --trial " + trial + " --quadrature gauss:8y5");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--quadrature"), std::string::npos) << bad.output;
