@@ -65,6 +65,14 @@ struct TrimResidual {
   }
 };
 
+// Ends the solve once the residuals are under kTrimStopNorm (a successful termination).
+class StopWhenConverged : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    return std::sqrt(2.0 * s.cost) < kTrimStopNorm ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+};
+
 double MarginPct(const ControlRange& r, double value) {
   return 100.0 * std::min(value - r.min_rad, r.max_rad - value) / (r.max_rad - r.min_rad);
 }
@@ -75,17 +83,21 @@ std::unique_ptr<ceres::CostFunction> MakeTrimCostFunction(const Aircraft& a, con
   return std::make_unique<ceres::AutoDiffCostFunction<TrimResidual, kUnknowns, kUnknowns>>(new TrimResidual{a, c});
 }
 
-TrimResult Trim(const Aircraft& a, const FlightCondition& c) {
-  // Initial guess: momentum-theory hover inflow, a mid collective, level attitude.
-  const double R = a.main_rotor.radius_m, omega_R = a.main_rotor.omega_rad_s * R;
-  const double weight = a.mass_kg * kGravity_mps2;
-  const double c_t = weight / (kSeaLevelDensity_kg_m3 * units::kPi * R * R * omega_R * omega_R);
+TrimResult Trim(const Aircraft& a, const FlightCondition& c, const std::array<double, kTrimUnknowns>* start) {
   double z[kUnknowns] = {0};
-  z[0] = 0.5 * (a.controls.collective.min_rad + a.controls.collective.max_rad);
-  z[3] = 0.5 * (a.controls.pedal.min_rad + a.controls.pedal.max_rad);
-  z[6] = 0.05;
-  z[9] = std::sqrt(c_t / 2.0);
-  z[12] = 1.2 * weight * z[9] * omega_R / a.main_rotor.omega_rad_s;
+  if (start) {
+    std::copy(start->begin(), start->end(), z);
+  } else {
+    // Initial guess: momentum-theory hover inflow, a mid collective, level attitude.
+    const double R = a.main_rotor.radius_m, omega_R = a.main_rotor.omega_rad_s * R;
+    const double weight = a.mass_kg * kGravity_mps2;
+    const double c_t = weight / (kSeaLevelDensity_kg_m3 * units::kPi * R * R * omega_R * omega_R);
+    z[0] = 0.5 * (a.controls.collective.min_rad + a.controls.collective.max_rad);
+    z[3] = 0.5 * (a.controls.pedal.min_rad + a.controls.pedal.max_rad);
+    z[6] = 0.05;
+    z[9] = std::sqrt(c_t / 2.0);
+    z[12] = 1.2 * weight * z[9] * omega_R / a.main_rotor.omega_rad_s;
+  }
 
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TrimResidual, kUnknowns, kUnknowns>(new TrimResidual{a, c}),
@@ -97,10 +109,13 @@ TrimResult Trim(const Aircraft& a, const FlightCondition& c) {
   options.gradient_tolerance = 1e-20;
   options.parameter_tolerance = 1e-16;
   options.num_threads = 1;
+  StopWhenConverged stop;
+  options.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
   TrimResult result;
+  std::copy(z, z + kUnknowns, result.unknowns.begin());
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
   double residual[kUnknowns];
   TrimResidual{a, c}(z, residual);

@@ -51,6 +51,9 @@ rotorcraft::AirAtElements<T> FrozenAir(const FlightCondition& c) {
   return a;
 }
 
+/// The trim's unknowns: 4 controls, roll, pitch, 3 flap, 3 inflow, the governor torque.
+inline constexpr int kTrimUnknowns = 13;
+
 struct TrimResult {
   bool converged = false;
   std::string failure;             ///< why not, in words (empty when converged)
@@ -65,20 +68,30 @@ struct TrimResult {
                                                  ///< (of the stick when the aircraft has mixing, else of the blade angle)
   bool has_sticks = false;                       ///< the aircraft has mixing: sticks_pct holds the stick positions
   std::array<double, rotorcraft::kStickCount> sticks_pct{};  ///< [%] lateral, longitudinal, collective, pedal
+  /// The solver's unknowns at the solution (theta0, theta1s, theta1c, theta0T, roll, pitch, beta0,
+  /// beta1c, beta1s, lambda0, lambda_s, lambda_c, governor torque): a start for a nearby trim.
+  std::array<double, kTrimUnknowns> unknowns{};
 };
 
 /// Residuals below this count as trimmed: the max-norm of the translational accelerations / g, the
 /// angular accelerations [rad/s^2], the flap accelerations / Omega^2, and the inflow and rotor-speed
 /// rates / Omega.
 inline constexpr double kTrimTolerance = 1e-8;
+/// The solver stops once the residuals' 2-norm (a bound on the max-norm) is under this, five orders
+/// under the tolerance: Levenberg-Marquardt has then converged quadratically, and the further
+/// iterations (about 40 % of a cold trim's) only trade rounding noise at 1e-16.
+inline constexpr double kTrimStopNorm = 1e-13;
 
-TrimResult Trim(const rotorcraft::Aircraft& aircraft, const FlightCondition& condition);
+/// Trims the aircraft in the condition, starting from a momentum-theory hover guess or, when `start`
+/// is given, from those unknowns (a converged nearby trim's TrimResult::unknowns: fewer iterations,
+/// the same solution within the tolerance).
+TrimResult Trim(const rotorcraft::Aircraft& aircraft, const FlightCondition& condition,
+                const std::array<double, kTrimUnknowns>* start = nullptr);
 
 /// The trim residual as a Ceres cost function of the 13 unknowns (theta0, theta1s, theta1c, theta0T,
 /// roll, pitch, beta0, beta1c, beta1s, lambda0, lambda_s, lambda_c, governor torque), for checking
 /// its automatic Jacobian against finite differences. The references must outlive it.
 std::unique_ptr<ceres::CostFunction> MakeTrimCostFunction(const rotorcraft::Aircraft& aircraft,
                                                           const FlightCondition& condition);
-inline constexpr int kTrimUnknowns = 13;
 
 }  // namespace deckwake::fits

@@ -1,5 +1,5 @@
-// Tests fits/trim.h: residuals, momentum theory in hover, trim then fly, failures, and the Ceres
-// cost function's Jacobian against finite differences.
+// Tests fits/trim.h: residuals, momentum theory in hover, trim then fly, a warm start, failures, and
+// the Ceres cost function's Jacobian against finite differences.
 #include "fits/trim.h"
 
 #include <ceres/ceres.h>
@@ -65,6 +65,27 @@ TEST(Trim, TrimThenFlyStaysAtTrim) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(e1[i], e0[i], 1e-4) << v << " kt, Euler angle " << i;
     EXPECT_NEAR(x[state::kRotorSpeed], a.main_rotor.omega_rad_s, 1e-4);
   }
+}
+
+TEST(Trim, StartsFromANearbyTrimAndReachesTheSameSolutionInFewerIterations) {
+  // The 60 kt trim's unknowns as the start for 62 kt: the solution of the cold start (both solves end
+  // at residuals near 1e-16, so their unknowns agree far inside the tolerance), in fewer iterations.
+  const Aircraft a = testing::MakeTestAircraft();
+  const TrimResult cold = Trim(a, Level(62)), near = Trim(a, Level(60));
+  ASSERT_TRUE(cold.converged && near.converged);
+  const TrimResult warm = Trim(a, Level(62), &near.unknowns);
+  ASSERT_TRUE(warm.converged) << warm.failure;
+  EXPECT_LT(warm.iterations, cold.iterations);
+  for (int i = 0; i < kTrimUnknowns; ++i) EXPECT_NEAR(warm.unknowns[i], cold.unknowns[i], 1e-9 * (1 + std::abs(cold.unknowns[i]))) << i;
+  // The unknowns are the solution the result reports.
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(cold.unknowns[i], cold.controls[i]);
+  EXPECT_EQ(cold.unknowns[4], cold.roll_rad);
+  EXPECT_EQ(cold.unknowns[5], cold.pitch_rad);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(cold.unknowns[6 + i], cold.state[state::kFlap + i]);
+    EXPECT_EQ(cold.unknowns[9 + i], cold.state[state::kInflow + i]);
+  }
+  EXPECT_EQ(cold.unknowns[12], cold.state[state::kGovernor]);
 }
 
 TEST(Trim, ReportsFailureRatherThanAWrongAnswer) {
