@@ -19,7 +19,8 @@
 //   Log: x = m 2^e, m in [sqrt(1/2), sqrt(2)) from the exponent bits, log m = 2 atanh s with
 //     s = (m - 1)/(m + 1), |s| <= 0.172, series to s^21. Defined for positive x (NaN elsewhere).
 //   Pow(x, y) = Exp(y Log x) for x > 0, and 0 for x = 0.  Tanh x = sign(x) (1 - e)/(1 + e), e = exp(-2|x|).
-//   Sqrt is the hardware's correctly rounded square root (identical bits in scalar and vector form).
+//   Sqrt is the hardware's correctly rounded square root (identical bits in scalar and vector form);
+//   Hypot(x, y) = Sqrt(x^2 + y^2).
 // The rounding n = round(v) uses the 1.5 * 2^52 shift ((v + s) - s, ties to even, |v| < 2^51): one
 // add and one subtract, the same in every lane width. NaN propagates through every function.
 // For ceres::Jet the value is the double function's (so a trim and the trial that flies from it
@@ -278,11 +279,30 @@ T Cos(const T& x) {
   }
 }
 
+/// sin x and cos x with one argument reduction.
+template <typename T>
+void SinCos(const T& x, T& sin_x, T& cos_x) {
+  if constexpr (JetLike<T>) {
+    sin_x = Sin(x);
+    cos_x = Cos(x);
+  } else {
+    detail::SinCos(x, sin_x, cos_x);
+  }
+}
+
 template <typename T>
 T Sqrt(const T& x) {
   using simd::sqrt;
   using std::sqrt;
   return sqrt(x);  // IEEE correctly rounded (ceres::Jet: std::sqrt of the value, analytic derivative)
+}
+
+/// sqrt(x^2 + y^2) from the correctly rounded square root (the same bits on every platform, unlike
+/// the libm's hypot, whose algorithm changed between glibc versions); no rescaling, so for
+/// |x|, |y| < 1e150.
+template <typename T>
+T Hypot(const T& x, const T& y) {
+  return Sqrt(x * x + y * y);
 }
 
 template <typename T>

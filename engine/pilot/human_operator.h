@@ -13,6 +13,7 @@
 #include "engine/core/demand.h"
 #include "engine/core/scalar.h"
 #include "engine/rotorcraft/aircraft.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::pilot {
 
@@ -70,7 +71,7 @@ const SticksOf<T>& ActHumanOperator(const HumanOperatorParameters& p, double dt_
   s.commands[s.newest] = command;
   const SticksOf<T>& later = s.commands[(s.newest + ring - whole) % ring];
   const SticksOf<T>& earlier = s.commands[(s.newest + ring - whole - 1) % ring];
-  const double alpha = p.neuromuscular_lag_s > 0 ? 1.0 - std::exp(-dt_s / p.neuromuscular_lag_s) : 1.0;
+  const double alpha = p.neuromuscular_lag_s > 0 ? 1.0 - math::Exp(-dt_s / p.neuromuscular_lag_s) : 1.0;
   for (int i = 0; i < rotorcraft::kStickCount; ++i) {
     const T delayed = T(1.0 - fraction) * later[i] + T(fraction) * earlier[i];
     s.lagged[i] += T(alpha) * (delayed - s.lagged[i]);

@@ -16,6 +16,7 @@
 #include "studies/trial/air_sampler.h"
 #include "engine/core/demand.h"
 #include "kernels/rotorcraft_batch.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::trial {
 namespace {
@@ -24,11 +25,13 @@ using namespace rotorcraft;
 
 Vec3d Air_B(const frames::Rotation<double>& R_WB, const Vec3d& air_W) { return R_WB.Transpose() * air_W; }
 
+// IEEE remainder is exact (no rounding): the same bits from every libm.
 double WrapPi(double a) { return std::remainder(a, 2 * units::kPi); }
 
 // Rotation about the vertical by psi (W to a horizontal frame turned by psi, and back).
 Vec3d ToHeadingFrame(double psi, const Vec3d& v_W) {
-  const double c = std::cos(psi), s = std::sin(psi);
+  double s, c;
+  math::SinCos(psi, s, c);
   return {c * v_W.x + s * v_W.y, -s * v_W.x + c * v_W.y, v_W.z};
 }
 
@@ -74,7 +77,7 @@ std::optional<std::pair<TrialStatus, std::string>> EndOfTrial(const StateVector<
     return std::pair{TrialStatus::kDeckContact, "CG " + std::to_string(-p_S.z) + " m above the deck, under the gear height " +
                                                     std::to_string(aircraft.cg_height_above_gear_m) + " m" + at()};
   if (-p_W.z < 0) return std::pair{TrialStatus::kLeftArea, "below the sea" + at()};
-  if (std::hypot(p_S.x, p_S.y) > 1000) return std::pair{TrialStatus::kLeftArea, "beyond 1 km from the ship" + at()};
+  if (math::Hypot(p_S.x, p_S.y) > 1000) return std::pair{TrialStatus::kLeftArea, "beyond 1 km from the ship" + at()};
   return std::nullopt;
 }
 
@@ -161,7 +164,7 @@ class TrialLane {
       const frames::Rotation<double> R_WB = RotationFromQuaternion(&x_[state::kQuaternion]);
       const Vec3d v_W = R_WB * Vec3d{x_[state::kVelocity], x_[state::kVelocity + 1], x_[state::kVelocity + 2]};
       const Vec3d air = sampler_.MeanAir(0, p0_W, R_WB, x_[state::kRotorSpeed], &x_[state::kFlap]).fuselage_W - v_W;
-      pilot_trim_.airspeed_mps = std::hypot(air.x, air.y);
+      pilot_trim_.airspeed_mps = math::Hypot(air.x, air.y);
     }
     pilot::ResetPilot(pilot_trim_, pilot_state_, pilot::DelayLineSteps(spec.human.delay_s, dt_));
     steps_ = static_cast<std::size_t>(std::floor(spec.duration_s / dt_ + 1e-9));
@@ -207,7 +210,7 @@ class TrialLane {
       in.heading_error_rad = WrapPi(heading_ref_ - euler_.z);
       in.rates_rad_s = {x_[state::kRate], x_[state::kRate + 1], x_[state::kRate + 2]};
       const Vec3d airspeed_W = mean_air_W - v_W;
-      in.airspeed_mps = std::hypot(airspeed_W.x, airspeed_W.y);
+      in.airspeed_mps = math::Hypot(airspeed_W.x, airspeed_W.y);
       sticks_ = pilot::ActPilot(*gains_, pilot_trim_, spec_.human, in, pilot_state_, dt_);
       u_ = BladeAnglesFromSticks(stick_map_, sticks_);
     }

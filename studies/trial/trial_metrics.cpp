@@ -5,6 +5,7 @@
 
 #include "engine/core/demand.h"
 #include "engine/core/units.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::trial {
 
@@ -43,7 +44,7 @@ void MetricsAccumulator::Push(const MetricSample& s) {
   m_.max_main_rotor_thrust_n = std::max(m_.max_main_rotor_thrust_n, s.thrust_n);
   m_.max_hub_moment_nm = std::max(m_.max_hub_moment_nm, s.hub_moment_nm);
   m_.max_main_rotor_power_kw = std::max(m_.max_main_rotor_power_kw, s.power_w / 1000.0);
-  m_.max_disc_tilt_deg = std::max(m_.max_disc_tilt_deg, RadToDeg(std::hypot(s.flap_rad[1], s.flap_rad[2])));
+  m_.max_disc_tilt_deg = std::max(m_.max_disc_tilt_deg, RadToDeg(math::Hypot(s.flap_rad[1], s.flap_rad[2])));
   m_.max_coning_deg = count_ == 0 ? RadToDeg(s.flap_rad[0]) : std::max(m_.max_coning_deg, RadToDeg(s.flap_rad[0]));
   ++count_;
 }
