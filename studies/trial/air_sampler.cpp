@@ -33,8 +33,9 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     : spec_(spec), wake_(wake), aircraft_(aircraft) {
   condition_ = {units::KnotsToMps(spec.wind_kt), units::DegToRad(spec.beta_deg), units::KnotsToMps(spec.ship_speed_kt)};
   point_count_ = spec.coupling == Coupling::kMultiElement ? kElementPointCount : 1;
-  // Without ship motion the pose and the wake state it resolves to are computed once (a trial asks
-  // for the pose several times a step).
+  // The mean pose, and without ship motion the pose and the wake state it resolves to, are computed
+  // once (a trial asks for the pose several times a step).
+  mean_pose_ = ship::ShipPose::AtRest(wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
   if (spec.ship_motion.IsAbsent()) {
     fixed_pose_ = spec.ship_motion.PoseAt(0, wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
     fixed_state_ = wake.Resolve(condition_, *fixed_pose_);

@@ -30,9 +30,7 @@ class AirSampler {
     return spec_.ship_motion.PoseAt(t, wake_.database().geometry.deck_height_m, units::DegToRad(spec_.phi_deg));
   }
   /// The deck's mean pose (no ship motion; the static bank kept): the frame a pilot holds station in.
-  ship::ShipPose MeanPose() const {
-    return ship::ShipPose::AtRest(wake_.database().geometry.deck_height_m, units::DegToRad(spec_.phi_deg));
-  }
+  const ship::ShipPose& MeanPose() const { return mean_pose_; }
   /// Deck reference point in W, the ship's steady travel included.
   Vec3d ShipOrigin_W(double t, const ship::ShipPose& pose) const {
     return Vec3d{condition_.ship_speed_mps * t, 0, 0} + pose.p_WS_W;
@@ -89,6 +87,7 @@ class AirSampler {
   const airwake::AirwakeModel& wake_;
   const rotorcraft::Aircraft& aircraft_;
   airwake::WindCondition condition_;
+  ship::ShipPose mean_pose_;                  ///< MeanPose(), computed once
   std::optional<ship::ShipPose> fixed_pose_;  ///< the pose at every time, when the trial has no ship motion
   std::optional<airwake::WakeState> fixed_state_;  ///< the wake state for it
   Vec3d shaft_down_B_;                         ///< the main rotor's shaft, down, in B
