@@ -6,6 +6,7 @@
 #include "engine/core/demand.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
+#include "engine/core/vector_math.h"
 #include "engine/random/philox_stream.h"
 #include "engine/turbulence/cosine_recurrence.h"
 
@@ -16,12 +17,20 @@ namespace {
 // for the CPU it runs on (GCC function multiversioning): the phasor rotation is elementwise, so every
 // width gives the same bits (no contraction, cmake/DeckwakeCompilerFlags.cmake), and the sum keeps
 // its term order. The rest of engine/ stays at the baseline instruction set.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// (ifunc: GCC on x86-64 glibc Linux only; elsewhere the baseline build.) Valgrind 3.19 reports no
+// AVX-512, so under it the AVX2 clone runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && defined(__GLIBC__)
 __attribute__((target_clones("default", "avx2", "avx512f")))
 #endif
 double SumAndAdvance(std::size_t n, const double* amplitude, double* cos_state, double* sin_state, const double* cos_step,
                      const double* sin_step) {
   return CosineSumAndAdvance(n, amplitude, cos_state, sin_state, cos_step, sin_step);
+}
+
+// Term i's random phase [rad] in [0, 2 pi) for a channel's Philox slot (MakeTermLayout's phase_rad[i]).
+double TermPhaseRad(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t channel, std::size_t i) {
+  const random::Words w = random::PhiloxWords(seed, trial_id, random::Stream::kTurbulencePhases, channel, static_cast<std::uint32_t>(i));
+  return 2.0 * units::kPi * random::UniformFromWords(w.w[0], w.w[1]);
 }
 
 }  // namespace
@@ -54,7 +63,7 @@ TermLayout MakeTermLayout(const SynthesisOptions& o, std::uint64_t seed, std::ui
     const double upper = o.min_frequency_hz * std::exp(log_ratio * static_cast<double>(i + 1) / static_cast<double>(n));
     const random::Words w = random::PhiloxWords(seed, trial_id, random::Stream::kTurbulencePhases, channel,
                                                 static_cast<std::uint32_t>(i));
-    layout.phase_rad[i] = 2.0 * units::kPi * random::UniformFromWords(w.w[0], w.w[1]);
+    layout.phase_rad[i] = TermPhaseRad(seed, trial_id, channel, i);
     layout.frequency_hz[i] = lower + (upper - lower) * random::UniformFromWords(w.w[2], w.w[3]);
     layout.bandwidth_hz[i] = upper - lower;
   }
@@ -106,14 +115,13 @@ void CosineSynthesizer::Resync() {
   const double t = static_cast<double>(step_) * options_.time_step_s;
   for (std::size_t g = 0; g < slots_.size(); ++g) {
     // The phases are drawn again from Philox (the same draw as at construction): not kept between
-    // resyncs, a few thousand steps apart.
-    const TermLayout layout = MakeTermLayout(options_, seed_, trial_id_, slots_[g]);
+    // resyncs, a few thousand steps apart. Nothing is allocated, and no libm is called (a resync
+    // happens inside a trial's step loop): math::SinCos, exact floor.
     for (std::size_t i = 0; i < n; ++i) {
       // Whole cycles dropped before scaling by 2 pi keeps the phase accurate for long records.
-      const double cycles = layout.frequency_hz[i] * t;
-      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + layout.phase_rad[i];
-      cos_state_[g * n + i] = std::cos(theta);
-      sin_state_[g * n + i] = std::sin(theta);
+      const double cycles = frequency_hz_[g * n + i] * t;
+      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + TermPhaseRad(seed_, trial_id_, slots_[g], i);
+      math::SinCos(theta, sin_state_[g * n + i], cos_state_[g * n + i]);
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "engine/turbulence/cosine_recurrence.h"
+#include "tests/support/allocation_counter.h"
 
 namespace deckwake::turbulence {
 namespace {
@@ -133,6 +134,22 @@ TEST(CosineSynthesizer, ValueIsTheSumOfCosinesAtEveryStepAcrossResyncs) {
       ASSERT_NEAR(out[c], direct, 1e-10) << "step " << k << " channel " << c;
     }
   }
+}
+
+TEST(CosineSynthesizer, StepsAndResyncsAllocateNothing) {
+  // A resync runs inside a trial's step loop (every resync_interval steps): 400 steps across 100
+  // resyncs, shared and independent slots, allocate nothing.
+  SynthesisOptions o = Options(64);
+  o.resync_interval = 4;
+  const std::uint32_t slots[3] = {0, 1, 0};
+  CosineSynthesizer synth(o, 11, 2, slots);
+  std::vector<double> psd(o.term_count, 1.0);
+  for (std::size_t c = 0; c < 3; ++c) synth.SetPsd(c, psd);
+  double out[3];
+  const long before = testing::AllocationCount();
+  for (int k = 0; k < 400; ++k) synth.Step(out);
+  EXPECT_EQ(testing::AllocationCount(), before);
+  EXPECT_NE(out[0], 0.0);
 }
 
 TEST(CosineSynthesizer, VarianceIsHalfTheSumOfSquaredAmplitudesAndChannelsAreIndependent) {
