@@ -6,6 +6,7 @@
 #include "engine/core/demand.h"
 #include "engine/core/interpolation.h"
 #include "engine/core/units.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::airwake {
 namespace {
@@ -105,8 +106,8 @@ AtmosphereSpectrum AirwakeModel::AtmosphereAt(const WakeState& state, double hei
   // (seen from the ship's bow, which the yaw turns).
   const Vec3d air_W = bl.speed_ratio * state.relative.wind_W - state.relative.ship_W;
   const double yaw_rad = state.domain_beta_rad - state.relative.beta_rad;
-  const double local_beta_rad = std::atan2(air_W.y, -air_W.x) + yaw_rad;
-  return AtmosphereSpectrum(bl, state.condition.wind_mps, std::hypot(air_W.x, air_W.y), local_beta_rad);
+  const double local_beta_rad = math::Atan2(air_W.y, -air_W.x) + yaw_rad;
+  return AtmosphereSpectrum(bl, state.condition.wind_mps, math::Hypot(air_W.x, air_W.y), local_beta_rad);
 }
 
 void AirwakeModel::AtmospherePsd(const WakeState& state, double height_m, double frequency_hz, double psd_S[3]) const {

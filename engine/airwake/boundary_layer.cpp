@@ -5,6 +5,7 @@
 
 #include "engine/core/demand.h"
 #include "engine/core/interpolation.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::airwake {
 
@@ -35,8 +36,8 @@ double VonKarmanPsd(int component, double frequency_hz, double sigma_mps, double
   const double time_scale_s = length_m / speed_mps;
   const double n = frequency_hz * time_scale_s;
   const double n2 = n * n;
-  const double shape = component == 0 ? 4.0 / std::pow(1.0 + 70.8 * n2, 5.0 / 6.0)
-                                       : 4.0 * (1.0 + 755.2 * n2) / std::pow(1.0 + 283.2 * n2, 11.0 / 6.0);
+  const double shape = component == 0 ? 4.0 / math::Pow(1.0 + 70.8 * n2, 5.0 / 6.0)
+                                       : 4.0 * (1.0 + 755.2 * n2) / math::Pow(1.0 + 283.2 * n2, 11.0 / 6.0);
   return sigma_mps * sigma_mps * time_scale_s * shape;
 }
 
@@ -49,8 +50,8 @@ AtmosphereSpectrum::AtmosphereSpectrum(const BoundaryLayerRow& row_, double wind
     : row(row_),
       u_mean_mps(row_.speed_ratio * wind_mps),
       convection_mps(std::max(convection_mps_, 0.1)),  // no division by zero in a calm
-      cos_beta(std::cos(beta_rad)),
-      sin_beta(std::sin(beta_rad)) {}
+      cos_beta(math::Cos(beta_rad)),
+      sin_beta(math::Sin(beta_rad)) {}
 
 void AtmosphereSpectrum::At(double frequency_hz, double psd_S[3], int first_component, int end_component) const {
   // u and v mix the along- and cross-wind spectra (0 and 1); w is the vertical one (2).

@@ -9,6 +9,7 @@
 #include "engine/core/units.h"
 #include "engine/io/csv_table.h"
 #include "engine/io/json_file.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::ship {
 namespace {
@@ -80,7 +81,7 @@ ShipMotion ShipMotion::Load(const std::string& path) {
 Motions ShipMotion::At(double t_s) const {
   Motions out{};
   for (const Sinusoid& s : sinusoids_)
-    out[static_cast<int>(s.dof)] += s.amplitude * std::sin(2.0 * units::kPi * t_s / s.period_s + s.phase_rad);
+    out[static_cast<int>(s.dof)] += s.amplitude * math::Sin(2.0 * units::kPi * t_s / s.period_s + s.phase_rad);
   if (!times_s_.empty()) {
     if (times_s_.size() == 1) return history_.front();
     const AxisPosition pos = LocateOnAxis(times_s_, t_s);  // held beyond the ends
