@@ -5,9 +5,8 @@
 
 #include "engine/core/pack.h"
 
-#if defined(__AVX512F__) || (defined(__AVX__) && defined(__FMA__))
+#if defined(__x86_64__) && (defined(__AVX512F__) || defined(__AVX__))
 #include <immintrin.h>
-#define DECKWAKE_HAS_FMA 1
 #endif
 
 namespace deckwake::kernels {
@@ -15,12 +14,14 @@ namespace {
 
 using Lanes = simd::Pack<kNativeLanes>;
 using Vec = Lanes::Vec;
-// Independent dependency chains per loop: more than the FMA units times their latency (2 x 4 on the
-// cores seen here), so that throughput, not latency, bounds the loop.
-constexpr int kChains = 16;
+// Independent dependency chains per loop: more than the FP units times their latency (2 x 4 on the
+// cores seen here), so that throughput, not latency, bounds the loop, and few enough to stay in
+// registers with the two constants (32 vector registers with AVX-512, 16 below it).
+constexpr int kChains = kNativeLanes == 8 ? 16 : 12;
 constexpr long kIterations = 1 << 20;
 
-// [s] the shortest of three timed chunks of `body`, which runs kIterations iterations.
+// [s] the shortest of the timed chunks of `body` (each kIterations iterations, about a millisecond),
+// run for at least `seconds` and at least three times.
 template <typename Body>
 double ShortestChunk(double seconds, Body&& body) {
   double best = 1e300, spent = 0;
@@ -40,6 +41,37 @@ void Sink(const Vec& v) {
   volatile double sink = 0;
   for (int i = 0; i < kNativeLanes; ++i) sink = sink + v[i];
 }
+
+// The fused loop: x <- x m + a moves each chain towards a / (1 - m) = 0.01 (about a tenth of the way
+// over a chunk); the values stay normal throughout.
+#if defined(__x86_64__) && defined(__AVX512F__)
+#define DECKWAKE_FUSED_LOOP 1
+void FusedChunk() {
+  Vec x[kChains];
+  for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
+  const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
+  for (long i = 0; i < kIterations; ++i)
+    for (int c = 0; c < kChains; ++c) x[c] = (Vec)_mm512_fmadd_pd((__m512d)x[c], (__m512d)m, (__m512d)a);  // NOLINT: vector casts
+  Vec s = x[0];
+  for (int c = 1; c < kChains; ++c) s = s + x[c];
+  Sink(s);
+}
+bool HasFused() { return true; }
+#elif defined(__x86_64__) && defined(__AVX__) && defined(__GNUC__)
+// An AVX2 build has no -mfma: the loop is compiled for FMA alone and run where the CPU has it.
+#define DECKWAKE_FUSED_LOOP 1
+__attribute__((target("fma"))) void FusedChunk() {
+  Vec x[kChains];
+  for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
+  const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
+  for (long i = 0; i < kIterations; ++i)
+    for (int c = 0; c < kChains; ++c) x[c] = (Vec)_mm256_fmadd_pd((__m256d)x[c], (__m256d)m, (__m256d)a);  // NOLINT: vector casts
+  Vec s = x[0];
+  for (int c = 1; c < kChains; ++c) s = s + x[c];
+  Sink(s);
+}
+bool HasFused() { return __builtin_cpu_supports("fma"); }
+#endif
 
 }  // namespace
 
@@ -61,25 +93,8 @@ Fp64Peak MeasureFp64Peak(double seconds) {
     Sink(s);
   });
   peak.add_multiply_flops_per_s = chunk_flops / add_multiply_s;
-#if defined(DECKWAKE_HAS_FMA)
-  // x <- x m + a converges to a / (1 - m) = 0.01 and stays there: normal values throughout.
-  const double fused_s = ShortestChunk(seconds / 2, [] {
-    Vec x[kChains];
-    for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
-    const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
-    for (long i = 0; i < kIterations; ++i)
-      for (int c = 0; c < kChains; ++c) {
-#if defined(__AVX512F__)
-        x[c] = (Vec)_mm512_fmadd_pd((__m512d)x[c], (__m512d)m, (__m512d)a);  // NOLINT: vector casts
-#else
-        x[c] = (Vec)_mm256_fmadd_pd((__m256d)x[c], (__m256d)m, (__m256d)a);  // NOLINT: vector casts
-#endif
-      }
-    Vec s = x[0];
-    for (int c = 1; c < kChains; ++c) s = s + x[c];
-    Sink(s);
-  });
-  peak.fused_flops_per_s = 2 * chunk_flops / fused_s;
+#if defined(DECKWAKE_FUSED_LOOP)
+  if (HasFused()) peak.fused_flops_per_s = 2 * chunk_flops / ShortestChunk(seconds / 2, FusedChunk);
 #endif
   return peak;
 }

@@ -11,12 +11,13 @@ struct Fp64Peak {
   /// [flop/s] independent adds and multiplies: the most the kernels' code can reach, which is built
   /// without fused multiply-add contraction (cmake/DeckwakeCompilerFlags.cmake, for bit parity).
   double add_multiply_flops_per_s = 0;
-  /// [flop/s] independent fused multiply-adds (two flops each), where the instruction set has them:
-  /// the hardware's peak.
+  /// [flop/s] independent fused multiply-adds (two flops each), where the CPU has them (AVX-512, or
+  /// FMA beside AVX2): the hardware's peak.
   std::optional<double> fused_flops_per_s;
 };
 
-/// Runs each loop for about `seconds` of wall time (best of three chunks) on the calling thread.
+/// Runs the two loops for about `seconds` of wall time together, on the calling thread; each rate is
+/// its loop's fastest chunk (about a millisecond each, the least disturbed).
 Fp64Peak MeasureFp64Peak(double seconds);
 
 }  // namespace deckwake::kernels
