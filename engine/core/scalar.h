@@ -113,6 +113,7 @@ T SignOf(const T& x) {
 template <typename T>
 class TableLookup {
  public:
+  TableLookup(std::vector<double>&& x, const T& at) = delete;  // x is kept by reference: no temporaries
   TableLookup(const std::vector<double>& x, const T& at) : x_(x), at_(at) {
     if constexpr (kIsPack<T>) {
       for (int i = 0; i < T::kLanes; ++i) segment_[static_cast<std::size_t>(i)] = Segment(at.v[i]);

@@ -72,9 +72,9 @@ SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, cons
   using rotorcraft::kGravity_mps2;
   // The gains at the airspeed and at the trim's (the schedule's axis searched once for each).
   const TableLookup<T> at_airspeed(g.airspeed_mps, in.airspeed_mps);
-  const TableLookup<double> at_trim(g.airspeed_mps, trim.airspeed_mps);
+  const TableLookup<double> at_trim_airspeed(g.airspeed_mps, trim.airspeed_mps);
   auto k = [&](int index) { return at_airspeed(g.values[index]); };
-  auto k0 = [&](int index) { return at_trim(g.values[index]); };
+  auto k0 = [&](int index) { return at_trim_airspeed(g.values[index]); };
   auto feed_forward = [&](int index, double at_trim) { return T(at_trim - k0(index)) + k(index); };
   const T g0(kGravity_mps2);
   // Velocity errors from the position loops.
