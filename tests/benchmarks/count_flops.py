@@ -7,11 +7,14 @@ PROBE is deckwake_flop_probe (tests/benchmarks/flop_probe.cpp) from a build valg
 (valgrind 3.19 has no AVX-512: configure with -DDECKWAKE_SIMD=avx2). The probe flies one batch of
 trials (the pack width, no padding) through the scalar reference build of the kernel at two step
 counts under callgrind (--dump-instr=yes); the difference of the two runs, divided by the trials, is
-a trial-step's own work, free of set-up and trim. Each executed instruction
-of the probe is classified from `objdump -d`: the convention is Intel's FP_ARITH counters (add, sub,
-mul, div, sqrt, min, max count one per lane; a fused multiply-add counts two; scalar "sd" one lane,
-packed "pd" two, four or eight by register width). Comparisons, blends, bit operations, conversions
-and moves are not counted. A second pair of runs collects only inside the kernel
+a trial-step's own work, free of set-up and trim. Each executed instruction of the probe is
+classified from `objdump -d`: the convention is Intel's FP_ARITH counters (add, sub, mul, div, sqrt,
+min, max, horizontal adds and reciprocal estimates count one per lane; a fused multiply-add counts
+two; scalar "sd" one lane, packed "pd" two, four or eight by register width). Comparisons, blends,
+bit operations, conversions and moves are not counted, nor is the work inside shared libraries
+(libm, libc: their instructions are reported apart as "other objects"; a step calls none but libc's
+memory functions and std::remainder, which is exact). The synthesiser's step is multiversioned
+(target_clones): valgrind 3.19 reports no AVX-512, so its AVX2 clone is the one counted. A second pair of runs collects only inside the kernel
 (kernels::AdvanceRotorcraftBatch: the RK4 step of the 11-DOF model and its first-stage loads), which
 gives the model's share. Prints FLOPs and instructions per trial-step and the top functions.
 """
@@ -23,9 +26,10 @@ import subprocess
 import sys
 import tempfile
 
-ARITH = re.compile(r"^v?(add|sub|mul|div|min|max|sqrt)(sd|pd|ss|ps)$")
-FUSED = re.compile(r"^vfn?m(add|sub)(132|213|231)(sd|pd|ss|ps)$")
-X87 = re.compile(r"^f(add|sub|subr|mul|div|divr|sqrt)p?$")
+ARITH = re.compile(r"^v?(add|sub|mul|div|min|max|sqrt|hadd|hsub|addsub)(sd|pd|ss|ps)$")
+RECIPROCAL = re.compile(r"^v(rcp|rsqrt)(14|28)?(sd|pd|ss|ps)$")
+FUSED = re.compile(r"^vfn?m(add|sub|addsub|subadd)(132|213|231)(sd|pd|ss|ps)$")
+X87 = re.compile(r"^fi?(add|sub|subr|mul|div|divr|sqrt)[psl]?p?$")
 
 
 def lanes(suffix, operands):
@@ -44,7 +48,7 @@ def classify(binary):
         if not m:
             continue
         address, mnemonic, operands = int(m.group(1), 16), m.group(2), m.group(3)
-        a, f = ARITH.match(mnemonic), FUSED.match(mnemonic)
+        a, f = ARITH.match(mnemonic) or RECIPROCAL.match(mnemonic), FUSED.match(mnemonic)
         if a or f:
             suffix = (a or f).groups()[-1]
             n = lanes(suffix, operands) * (2 if f else 1)
@@ -76,13 +80,16 @@ def parse_callgrind(path, probe):
     other_ir = 0
     obj = fn = None
     skip_next = False
+    ir_column = None  # from the "positions:" header: Ir follows the positions
     with open(path) as f:
         for line in f:
             line = line.rstrip("\n")
             if skip_next:  # the inclusive cost line of a call
                 skip_next = False
                 continue
-            if line.startswith("ob="):
+            if line.startswith("positions:"):
+                ir_column = len(line.split()[1:])
+            elif line.startswith("ob="):
                 obj = os.path.realpath(line[3:].strip()) if line[3:].strip() else obj
             elif line.startswith("fn="):
                 fn = line[3:]
@@ -90,9 +97,9 @@ def parse_callgrind(path, probe):
                 skip_next = True
             elif line and (line[0].isdigit() or line.startswith("0x")):
                 parts = line.split()
-                if len(parts) < 3:
+                if ir_column is None or len(parts) <= ir_column:
                     continue
-                address, ir = int(parts[0], 16), int(parts[2])
+                address, ir = int(parts[0], 16), int(parts[ir_column])
                 if obj == probe:
                     per_address[address] += ir
                     function_of[address] = fn

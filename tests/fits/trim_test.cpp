@@ -68,8 +68,8 @@ TEST(Trim, TrimThenFlyStaysAtTrim) {
 }
 
 TEST(Trim, StartsFromANearbyTrimAndReachesTheSameSolutionInFewerIterations) {
-  // The 60 kt trim's unknowns as the start for 62 kt: the solution of the cold start (both solves end
-  // at residuals near 1e-16, so their unknowns agree far inside the tolerance), in fewer iterations.
+  // The 60 kt trim's unknowns as the start for 62 kt: the solution of the cold start (both solves stop
+  // with residuals under 1e-13, so their unknowns agree far inside the tolerance), in fewer iterations.
   const Aircraft a = testing::MakeTestAircraft();
   const TrimResult cold = Trim(a, Level(62)), near = Trim(a, Level(60));
   ASSERT_TRUE(cold.converged && near.converged);
