@@ -42,35 +42,38 @@ void Sink(const Vec& v) {
   for (int i = 0; i < kNativeLanes; ++i) sink = sink + v[i];
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && (defined(__AVX512F__) || defined(__AVX__))
+#define DECKWAKE_FUSED_LOOP 1
+// One fused multiply-add per lane at the build's width. An AVX2 build has no -mfma: these two are
+// compiled for FMA on top of the build's set (the attribute adds to it) and run where the CPU has it.
+__attribute__((target("fma"))) inline Vec FusedMultiplyAdd(const Vec& x, const Vec& m, const Vec& a) {
+#if defined(__AVX512F__)
+  return (Vec)_mm512_fmadd_pd((__m512d)x, (__m512d)m, (__m512d)a);  // NOLINT: vector casts
+#else
+  return (Vec)_mm256_fmadd_pd((__m256d)x, (__m256d)m, (__m256d)a);  // NOLINT: vector casts
+#endif
+}
+
 // The fused loop: x <- x m + a moves each chain towards a / (1 - m) = 0.01 (about a tenth of the way
 // over a chunk); the values stay normal throughout.
-#if defined(__x86_64__) && defined(__AVX512F__)
-#define DECKWAKE_FUSED_LOOP 1
-void FusedChunk() {
-  Vec x[kChains];
-  for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
-  const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
-  for (long i = 0; i < kIterations; ++i)
-    for (int c = 0; c < kChains; ++c) x[c] = (Vec)_mm512_fmadd_pd((__m512d)x[c], (__m512d)m, (__m512d)a);  // NOLINT: vector casts
-  Vec s = x[0];
-  for (int c = 1; c < kChains; ++c) s = s + x[c];
-  Sink(s);
-}
-bool HasFused() { return true; }
-#elif defined(__x86_64__) && defined(__AVX__) && defined(__GNUC__)
-// An AVX2 build has no -mfma: the loop is compiled for FMA alone and run where the CPU has it.
-#define DECKWAKE_FUSED_LOOP 1
 __attribute__((target("fma"))) void FusedChunk() {
   Vec x[kChains];
   for (int c = 0; c < kChains; ++c) x[c] = Lanes(1.0 + c).v;
   const Vec m = Lanes(0.9999999).v, a = Lanes(1e-9).v;
   for (long i = 0; i < kIterations; ++i)
-    for (int c = 0; c < kChains; ++c) x[c] = (Vec)_mm256_fmadd_pd((__m256d)x[c], (__m256d)m, (__m256d)a);  // NOLINT: vector casts
+    for (int c = 0; c < kChains; ++c) x[c] = FusedMultiplyAdd(x[c], m, a);
   Vec s = x[0];
   for (int c = 1; c < kChains; ++c) s = s + x[c];
   Sink(s);
 }
-bool HasFused() { return __builtin_cpu_supports("fma"); }
+
+bool HasFused() {
+#if defined(__AVX512F__)
+  return true;
+#else
+  return __builtin_cpu_supports("fma");
+#endif
+}
 #endif
 
 }  // namespace
