@@ -32,7 +32,9 @@ bool SpectrumRefresh::Due(const RectilinearGrid& grid, const Vec3d& p_S, double 
 
 bool SpectrumRefresh::Due(const Vec3d& p_S, double t_s, const CellOf& cell, const CellOf& mirror) {
   if (options_.EveryStep()) return true;
-  bool due = !evaluated_ || cell.index != cell_.index || mirror.index != mirror_cell_.index || t_s - t_s_ > options_.interval_s;
+  // Compared index by index (std::array's == is a memcmp call, and this runs for every point every step).
+  auto same = [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; };
+  bool due = !evaluated_ || !same(cell.index, cell_.index) || !same(mirror.index, mirror_cell_.index) || t_s - t_s_ > options_.interval_s;
   for (int j = 0; j < 3 && !due; ++j) due = std::abs(p_S[j] - p_S_m[j]) > options_.cell_fraction * cell.size_m[j];
   if (!due) return false;
   evaluated_ = true;
