@@ -83,6 +83,20 @@ std::unique_ptr<ceres::CostFunction> MakeTrimCostFunction(const Aircraft& a, con
   return std::make_unique<ceres::AutoDiffCostFunction<TrimResidual, kUnknowns, kUnknowns>>(new TrimResidual{a, c});
 }
 
+std::array<double, kTrimUnknowns> TrimUnknowns(const TrimResult& t) {
+  // The inverse of AssembleState: the controls, the attitude's roll and pitch, then state.
+  std::array<double, kTrimUnknowns> z{};
+  for (int i = 0; i < 4; ++i) z[i] = t.controls[i];
+  z[4] = t.roll_rad;
+  z[5] = t.pitch_rad;
+  for (int i = 0; i < 3; ++i) {
+    z[6 + i] = t.state[state::kFlap + i];
+    z[9 + i] = t.state[state::kInflow + i];
+  }
+  z[12] = t.state[state::kGovernor];
+  return z;
+}
+
 TrimResult Trim(const Aircraft& a, const FlightCondition& c, const std::array<double, kTrimUnknowns>* start) {
   double z[kUnknowns] = {0};
   if (start) {
@@ -115,7 +129,6 @@ TrimResult Trim(const Aircraft& a, const FlightCondition& c, const std::array<do
   ceres::Solve(options, &problem, &summary);
 
   TrimResult result;
-  std::copy(z, z + kUnknowns, result.unknowns.begin());
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
   double residual[kUnknowns];
   TrimResidual{a, c}(z, residual);

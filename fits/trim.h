@@ -68,10 +68,12 @@ struct TrimResult {
                                                  ///< (of the stick when the aircraft has mixing, else of the blade angle)
   bool has_sticks = false;                       ///< the aircraft has mixing: sticks_pct holds the stick positions
   std::array<double, rotorcraft::kStickCount> sticks_pct{};  ///< [%] lateral, longitudinal, collective, pedal
-  /// The solver's unknowns at the solution (theta0, theta1s, theta1c, theta0T, roll, pitch, beta0,
-  /// beta1c, beta1s, lambda0, lambda_s, lambda_c, governor torque): a start for a nearby trim.
-  std::array<double, kTrimUnknowns> unknowns{};
 };
+
+/// The solver's unknowns at a trim's solution (theta0, theta1s, theta1c, theta0T, roll, pitch,
+/// beta0, beta1c, beta1s, lambda0, lambda_s, lambda_c, governor torque), read back from its controls,
+/// attitude and state: a start for a nearby trim.
+std::array<double, kTrimUnknowns> TrimUnknowns(const TrimResult& trim);
 
 /// Residuals below this count as trimmed: the max-norm of the translational accelerations / g, the
 /// angular accelerations [rad/s^2], the flap accelerations / Omega^2, and the inflow and rotor-speed
@@ -83,8 +85,8 @@ inline constexpr double kTrimTolerance = 1e-8;
 inline constexpr double kTrimStopNorm = 1e-13;
 
 /// Trims the aircraft in the condition, starting from a momentum-theory hover guess or, when `start`
-/// is given, from those unknowns (a converged nearby trim's TrimResult::unknowns: fewer iterations,
-/// the same solution within the tolerance).
+/// is given, from those unknowns (a converged nearby trim's TrimUnknowns: fewer iterations, the same
+/// solution within the tolerance).
 TrimResult Trim(const rotorcraft::Aircraft& aircraft, const FlightCondition& condition,
                 const std::array<double, kTrimUnknowns>* start = nullptr);
 

@@ -102,7 +102,8 @@ fits::TrimResult TrimAtStart(const TrialSpec& spec, const AirSampler& sampler, c
     c.per_element_air = spec.coupling == Coupling::kMultiElement;
     c.element_air_W = mean;
     // A later pass starts from the last one's solution: the air moved only with the attitude.
-    trim = fits::Trim(aircraft, c, pass > 0 && trim.converged ? &trim.unknowns : nullptr);
+    const std::array<double, fits::kTrimUnknowns> last = fits::TrimUnknowns(trim);
+    trim = fits::Trim(aircraft, c, pass > 0 && trim.converged ? &last : nullptr);
     R_WB = RotationFromQuaternion(&trim.state[state::kQuaternion]);
   }
   if (condition_out) *condition_out = c;

@@ -73,19 +73,25 @@ TEST(Trim, StartsFromANearbyTrimAndReachesTheSameSolutionInFewerIterations) {
   const Aircraft a = testing::MakeTestAircraft();
   const TrimResult cold = Trim(a, Level(62)), near = Trim(a, Level(60));
   ASSERT_TRUE(cold.converged && near.converged);
-  const TrimResult warm = Trim(a, Level(62), &near.unknowns);
+  const std::array<double, kTrimUnknowns> start = TrimUnknowns(near);
+  const TrimResult warm = Trim(a, Level(62), &start);
   ASSERT_TRUE(warm.converged) << warm.failure;
   EXPECT_LT(warm.iterations, cold.iterations);
-  for (int i = 0; i < kTrimUnknowns; ++i) EXPECT_NEAR(warm.unknowns[i], cold.unknowns[i], 1e-9 * (1 + std::abs(cold.unknowns[i]))) << i;
+  const std::array<double, kTrimUnknowns> w = TrimUnknowns(warm), z = TrimUnknowns(cold);
+  for (int i = 0; i < kTrimUnknowns; ++i) EXPECT_NEAR(w[i], z[i], 1e-9 * (1 + std::abs(z[i]))) << i;
   // The unknowns are the solution the result reports.
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(cold.unknowns[i], cold.controls[i]);
-  EXPECT_EQ(cold.unknowns[4], cold.roll_rad);
-  EXPECT_EQ(cold.unknowns[5], cold.pitch_rad);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(z[i], cold.controls[i]);
+  EXPECT_EQ(z[4], cold.roll_rad);
+  EXPECT_EQ(z[5], cold.pitch_rad);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(cold.unknowns[6 + i], cold.state[state::kFlap + i]);
-    EXPECT_EQ(cold.unknowns[9 + i], cold.state[state::kInflow + i]);
+    EXPECT_EQ(z[6 + i], cold.state[state::kFlap + i]);
+    EXPECT_EQ(z[9 + i], cold.state[state::kInflow + i]);
   }
-  EXPECT_EQ(cold.unknowns[12], cold.state[state::kGovernor]);
+  EXPECT_EQ(z[12], cold.state[state::kGovernor]);
+  // Restarted from its own solution, a trim stays there: the unknowns are the solver's.
+  const TrimResult again = Trim(a, Level(62), &z);
+  ASSERT_TRUE(again.converged);
+  for (int i = 0; i < kTrimUnknowns; ++i) EXPECT_NEAR(TrimUnknowns(again)[i], z[i], 1e-12 * (1 + std::abs(z[i]))) << i;
 }
 
 TEST(Trim, ReportsFailureRatherThanAWrongAnswer) {
