@@ -27,11 +27,13 @@ double SumAndAdvance(std::size_t n, const double* amplitude, double* cos_state, 
   return CosineSumAndAdvance(n, amplitude, cos_state, sin_state, cos_step, sin_step);
 }
 
-// Term i's random phase [rad] in [0, 2 pi) for a channel's Philox slot (MakeTermLayout's phase_rad[i]).
-double TermPhaseRad(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t channel, std::size_t i) {
-  const random::Words w = random::PhiloxWords(seed, trial_id, random::Stream::kTurbulencePhases, channel, static_cast<std::uint32_t>(i));
-  return 2.0 * units::kPi * random::UniformFromWords(w.w[0], w.w[1]);
+// Term i's Philox words for a channel's slot: the first two place its phase, the last two its
+// frequency in its band.
+random::Words TermWords(std::uint64_t seed, std::uint64_t trial_id, std::uint32_t channel, std::size_t i) {
+  return random::PhiloxWords(seed, trial_id, random::Stream::kTurbulencePhases, channel, static_cast<std::uint32_t>(i));
 }
+// [rad] the term's phase in [0, 2 pi) (MakeTermLayout's phase_rad[i]).
+double PhaseRad(const random::Words& w) { return 2.0 * units::kPi * random::UniformFromWords(w.w[0], w.w[1]); }
 
 }  // namespace
 
@@ -61,9 +63,8 @@ TermLayout MakeTermLayout(const SynthesisOptions& o, std::uint64_t seed, std::ui
   for (std::size_t i = 0; i < n; ++i) {
     const double lower = o.min_frequency_hz * std::exp(log_ratio * static_cast<double>(i) / static_cast<double>(n));
     const double upper = o.min_frequency_hz * std::exp(log_ratio * static_cast<double>(i + 1) / static_cast<double>(n));
-    const random::Words w = random::PhiloxWords(seed, trial_id, random::Stream::kTurbulencePhases, channel,
-                                                static_cast<std::uint32_t>(i));
-    layout.phase_rad[i] = TermPhaseRad(seed, trial_id, channel, i);
+    const random::Words w = TermWords(seed, trial_id, channel, i);
+    layout.phase_rad[i] = PhaseRad(w);
     layout.frequency_hz[i] = lower + (upper - lower) * random::UniformFromWords(w.w[2], w.w[3]);
     layout.bandwidth_hz[i] = upper - lower;
   }
@@ -120,7 +121,7 @@ void CosineSynthesizer::Resync() {
     for (std::size_t i = 0; i < n; ++i) {
       // Whole cycles dropped before scaling by 2 pi keeps the phase accurate for long records.
       const double cycles = frequency_hz_[g * n + i] * t;
-      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + TermPhaseRad(seed_, trial_id_, slots_[g], i);
+      const double theta = 2.0 * units::kPi * (cycles - std::floor(cycles)) + PhaseRad(TermWords(seed_, trial_id_, slots_[g], i));
       math::SinCos(theta, sin_state_[g * n + i], cos_state_[g * n + i]);
     }
   }

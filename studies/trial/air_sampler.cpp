@@ -37,8 +37,8 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
   // once (a trial asks for the pose several times a step).
   mean_pose_ = ship::ShipPose::AtRest(wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
   if (spec.ship_motion.IsAbsent()) {
-    fixed_pose_ = spec.ship_motion.PoseAt(0, wake.database().geometry.deck_height_m, units::DegToRad(spec.phi_deg));
-    fixed_state_ = wake.Resolve(condition_, *fixed_pose_);
+    fixed_pose_ = Pose(0);
+    fixed_state_ = State(*fixed_pose_);
   }
   shaft_down_B_ = HubToBody(aircraft.main_rotor) * Vec3d{0, 0, 1};
   // The interval rule is there for the ship's motion (spectrum_refresh.h): on a ship at rest the
@@ -47,7 +47,7 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
   if (spec.ship_motion.IsStatic() && !refresh.EveryStep()) refresh.interval_s = std::numeric_limits<double>::infinity();
   refresh_.fill(airwake::SpectrumRefresh(refresh));
   if (spec.turbulence) {
-    const airwake::WakeState s0 = wake.Resolve(condition_, Pose(0));
+    const airwake::WakeState s0 = State(Pose(0));
     turbulence::SynthesisOptions o;
     o.term_count = spec.turbulence_terms;
     o.time_step_s = spec.time_step_s;
@@ -113,7 +113,7 @@ AirSampler::SampledMean AirSampler::SampleMean(double t, const Vec3d& p_WB_W, co
   m.t_s = t;
   m.points_B = ElementPointsB(aircraft_, flap);
   m.pose = Pose(t);
-  m.state = fixed_state_ ? *fixed_state_ : wake_.Resolve(condition_, m.pose);  // quasi-static bank
+  m.state = State(m.pose);  // quasi-static bank
   const Vec3d origin_W = ShipOrigin_W(t, m.pose);
   const frames::Rotation<double> R_SW = m.pose.R_WS.Transpose();
   for (int p = 0; p < point_count_; ++p) {

@@ -66,6 +66,8 @@ class AirSampler {
     airwake::Domain domain = airwake::Domain::kMeasured;  ///< at the first point
   };
 
+  /// The wake state for the ship at `pose` (its bank and yaw set the configuration weights).
+  airwake::WakeState State(const ship::ShipPose& pose) const { return fixed_state_ ? *fixed_state_ : wake_.Resolve(condition_, pose); }
   /// `near` (optional): the points' stencil cells a step ago, where each search starts.
   SampledMean SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3],
                          const std::array<airwake::AirwakeModel::StencilCells, rotorcraft::kElementPointCount>* near = nullptr) const;
