@@ -16,6 +16,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DECKWAKE_BUILD_TESTS "Build the test suite" ON)
 option(DECKWAKE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+include(cmake/DeckwakeSanitizers.cmake)
 include(cmake/DeckwakeCompilerFlags.cmake)
 include(cmake/DeckwakeVersion.cmake)
 

@@ -46,6 +46,10 @@ else()
   message(WARNING "deckwake built without MPI or mpirun not found: the MPI study test is not built (.ci/install-packages installs OpenMPI)")
 endif()
 
+if(DECKWAKE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
 if(DECKWAKE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(deckwake_bench benchmarks/wake_query_benchmark.cpp benchmarks/rotorcraft_step_benchmark.cpp benchmarks/pilot_step_benchmark.cpp benchmarks/study_benchmark.cpp support/test_database.cpp support/temporary_directory.cpp support/test_aircraft.cpp)

@@ -81,9 +81,13 @@ Pack<N> abs(const Pack<N>& a) {
 template <int N>
 Pack<N> sqrt(const Pack<N>& a) {
 #if defined(__AVX512F__)
+#if defined(__clang__)
+  if constexpr (N == 8) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm512_sqrt_pd((__m512d)a.v));
+#else
   // The masked builtin with every lane selected: GCC 12's _mm512_sqrt_pd warns on its own placeholder.
   if constexpr (N == 8)
     return Pack<N>::FromVec((typename Pack<N>::Vec)__builtin_ia32_sqrtpd512_mask((__v8df)a.v, (__v8df)a.v, (__mmask8)0xff, _MM_FROUND_CUR_DIRECTION));
+#endif
 #endif
 #if defined(__AVX__)
   if constexpr (N == 4) return Pack<N>::FromVec((typename Pack<N>::Vec)_mm256_sqrt_pd((__m256d)a.v));

@@ -55,6 +55,8 @@ std::string Fnv1a64Hex(const std::string& text) { return Hex16(Fnv1a64(text.data
 
 }  // namespace
 
+std::string JournalRecord(const std::string& row_text) { return Fnv1a64Hex(row_text) + " " + row_text + "\n"; }
+
 std::string FileHash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot be read");
@@ -129,11 +131,6 @@ std::vector<std::string> JournalFiles(const std::string& dir) {
   return files;
 }
 
-namespace {
-
-// The whole, valid records of one journal file after its header, appended to `rows` (trials already
-// in `seen` skipped); returns the bytes those records and the header span (a torn or corrupt record
-// ends them). @throws InputError for a header that is not `header`.
 std::size_t RecoverJournalFile(const std::string& path, const std::string& header, const StudyContext& c, std::vector<bool>& seen,
                                std::vector<TrialRow>& rows) {
   std::ifstream in(path, std::ios::binary);
@@ -162,8 +159,6 @@ std::size_t RecoverJournalFile(const std::string& path, const std::string& heade
   }
   return keep;
 }
-
-}  // namespace
 
 namespace {
 
@@ -259,7 +254,7 @@ Journal::~Journal() {
 void Journal::Append(const TrialRow& row) {
   std::string line = TrialsCsvRow(context_, row);
   line.pop_back();
-  line = Fnv1a64Hex(line) + " " + line + "\n";
+  line = JournalRecord(line);
   const std::lock_guard<std::mutex> lock(mutex_);
   const ssize_t written = ::write(fd_, line.data(), line.size());
   if (written != static_cast<ssize_t>(line.size())) {

@@ -38,6 +38,15 @@ struct RunInfo {
 std::vector<std::string> JournalFiles(const std::string& dir);
 /// Removes them (a fresh run; with MPI, rank 0 before the ranks open theirs).
 void RemoveJournals(const std::string& dir);
+/// One journal record as Journal::Append writes it: the row's FNV-1a checksum (16 hex digits), a
+/// space, the row's CSV text, a newline.
+std::string JournalRecord(const std::string& row_text);
+/// The whole, valid records of one journal file after its header, appended to `rows` (trials already
+/// in `seen`, sized trials_per_cell x cells, skipped); returns the bytes those records and the header
+/// span (a torn or corrupt record ends them). ReadJournals' reader of each file; also the fuzzer's.
+/// @throws InputError for a header that is not `header`.
+std::size_t RecoverJournalFile(const std::string& path, const std::string& header, const StudyContext& context,
+                               std::vector<bool>& seen, std::vector<TrialRow>& rows);
 /// Every trial row in the run's journal files (first record of an id kept, torn tails ignored).
 /// @throws InputError for a journal of another study, other inputs, another build or shard.
 std::vector<TrialRow> ReadJournals(const std::string& dir, const StudyContext& context, const RunInfo& info);

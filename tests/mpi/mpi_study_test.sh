@@ -14,7 +14,13 @@ source_dir="$2"
 work="$(mktemp -d /tmp/deckwake-mpi.XXXXXX)"
 trap 'rm -rf "${work}"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
-mpirun_2=(mpirun -np 2 --oversubscribe --bind-to none)
+# Under AddressSanitizer (.ci/sanitizers/with-options address) the ranks run without leak detection:
+# OpenMPI's components are dlopen'ed and closed again at MPI_Finalize, and what they leave allocated is
+# reported with frames of an unloaded module, which no suppression file can name. The same study code
+# runs with leak detection in every threaded run of this test and of the rest of the suite.
+mpirun_env=()
+[ -z "${ASAN_OPTIONS:-}" ] || mpirun_env=(-x "ASAN_OPTIONS=${ASAN_OPTIONS}:detect_leaks=0")
+mpirun_2=(mpirun -np 2 --oversubscribe --bind-to none "${mpirun_env[@]}")
 tables=(trials.csv envelope.csv envelope.json worst_trial.csv)
 
 same_tables() {  # RUN_A RUN_B WHAT
@@ -43,7 +49,7 @@ sed -e "s#\"\.\./#\"${source_dir}/studies/#g" -e 's/"trials_per_cell": 2/"trials
 "${deckwake}" run "${big}" --out "${work}/big_threads" --threads 2 --quiet
 setsid "${mpirun_2[@]}" "${deckwake}" run "${big}" --out "${work}/big_mpi" --threads 1 --quiet &
 launcher=$!
-for _ in $(seq 1 600); do  # up to 60 s for 40 journal records
+for _ in $(seq 1 3000); do  # up to 300 s (a sanitizer build is slower) for 40 journal records
   n=$(cat "${work}"/big_mpi/journal.rank-* 2>/dev/null | wc -l || true)
   [ "${n}" -ge 42 ] && break
   kill -0 "${launcher}" 2>/dev/null || break
@@ -59,7 +65,7 @@ cp -r "${work}/big_mpi" "${work}/big_threaded_resume"
 cp -r "${work}/big_mpi" "${work}/big_three_ranks"
 "${mpirun_2[@]}" "${deckwake}" run "${big}" --out "${work}/big_mpi" --threads 1 --resume --quiet
 same_tables "${work}/big_threads" "${work}/big_mpi" "killed mpirun -np 2 run resumed on 2 ranks vs uninterrupted"
-mpirun -np 3 --oversubscribe --bind-to none "${deckwake}" run "${big}" --out "${work}/big_three_ranks" --threads 1 --resume --quiet
+mpirun -np 3 --oversubscribe --bind-to none "${mpirun_env[@]}" "${deckwake}" run "${big}" --out "${work}/big_three_ranks" --threads 1 --resume --quiet
 same_tables "${work}/big_threads" "${work}/big_three_ranks" "killed mpirun -np 2 run resumed on 3 ranks vs uninterrupted"
 
 # 3. The killed run's rank journals resumed without MPI.

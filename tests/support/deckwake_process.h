@@ -9,6 +9,16 @@ struct ProcessResult {
   std::string output;  ///< stdout and stderr together
 };
 
+/// How many times slower than a plain build this build runs the program: 1, or the factor that
+/// cmake/DeckwakeSanitizers.cmake states for a sanitizer build. It stretches the tests' waits for a
+/// child to reach a point (and a stop's time bound) so that they mean the same under a sanitizer.
+inline constexpr double kBuildSlowdown =
+#ifdef DECKWAKE_SANITIZER_SLOWDOWN
+    DECKWAKE_SANITIZER_SLOWDOWN;
+#else
+    1.0;
+#endif
+
 /// Runs `deckwake ARGUMENTS` (the build's binary) through the shell and waits for it.
 ProcessResult RunDeckwake(const std::string& arguments);
 

@@ -258,9 +258,9 @@ TEST(DeckwakeStudyCli, AKilledRunResumesToTheUninterruptedTables) {
   ::pclose(pipe);
   const pid_t pid = static_cast<pid_t>(std::atol(pid_text));
   const std::string journal = dir.Sub("killed/journal");
-  for (int i = 0; i < 2000 && LineCount(journal) < 11; ++i) ::usleep(5000);
+  for (int i = 0; i < 2000 * testing::kBuildSlowdown && LineCount(journal) < 11; ++i) ::usleep(5000);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  ::usleep(100000);
+  ::usleep(static_cast<useconds_t>(100000 * testing::kBuildSlowdown));
   const std::size_t journalled = LineCount(journal);
   ASSERT_GE(journalled, 11u);
   ASSERT_LT(journalled, 129u) << "the run finished before it was killed";
@@ -320,7 +320,7 @@ TEST(DeckwakeStudyCli, AStopSignalEndsTheRunResumablyAndALockKeepsOthersOut) {
     const std::string run = dir.Sub(signal == SIGINT ? "interrupted" : "terminated"), journal = run + "/journal";
     const pid_t pid = SpawnDeckwake({"run", dir.Sub("study.json"), "--out", run, "--threads", "1"}, run + ".log");
     ASSERT_GT(pid, 0);
-    for (int i = 0; i < 2000 && LineCount(journal) < 11; ++i) ::usleep(5000);
+    for (int i = 0; i < 2000 * testing::kBuildSlowdown && LineCount(journal) < 11; ++i) ::usleep(5000);
     ASSERT_GE(LineCount(journal), 11u);
     if (signal == SIGINT) {
       // The lock: a resume into the directory while the run holds it is refused, naming the holder.
@@ -340,7 +340,7 @@ TEST(DeckwakeStudyCli, AStopSignalEndsTheRunResumablyAndALockKeepsOthersOut) {
     const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
     ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal instead of stopping";
     EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
-    EXPECT_LT(stop_s, 10.0);
+    EXPECT_LT(stop_s, 10.0 * testing::kBuildSlowdown);
     ASSERT_LT(LineCount(journal), 129u) << "the run finished before the signal";
     EXPECT_FALSE(std::filesystem::exists(run + "/trials.csv"));
     const std::string log = testing::ReadFile(run + ".log");

@@ -1,0 +1,11 @@
+// libFuzzer target (tests/fuzz/fuzz_support.h): an aircraft file, beside the shipped ones (so that `mirror_of` finds its base).
+#include "tests/fuzz/fuzz_support.h"
+#include "engine/rotorcraft/aircraft_io.h"
+using namespace deckwake;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = fuzz::CopySourceFolder("studies/aircraft") + "/fuzzed.json";
+  fuzz::WriteBytes(path, data, size);
+  fuzz::ExpectInputErrorsOnly("LoadAircraft", [] { rotorcraft::LoadAircraft(path); });
+  return 0;
+}

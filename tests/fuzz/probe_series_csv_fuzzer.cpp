@@ -1,0 +1,16 @@
+// libFuzzer target (tests/fuzz/fuzz_support.h): the importer's series file (SERIES.csv), with a valid probe file of two probes.
+#include "tests/fuzz/fuzz_support.h"
+#include "studies/fit/probe_records.h"
+using namespace deckwake;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string probes = [] {
+    const std::string path = fuzz::InWorkspace("probes.csv");
+    fuzz::WriteBytes(path, std::string("probe,x_m,y_m,z_m\n0,-1,0,-2\n1,-1,0.5,-2\n"));
+    return path;
+  }();
+  static const std::string series = fuzz::InWorkspace("series.csv");
+  fuzz::WriteBytes(series, data, size);
+  fuzz::ExpectInputErrorsOnly("ReadProbeCsv", [] { fit::ReadProbeCsv(probes, series); });
+  return 0;
+}

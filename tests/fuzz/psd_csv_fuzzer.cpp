@@ -1,0 +1,11 @@
+// libFuzzer target (tests/fuzz/fuzz_support.h): a PSD table (`deckwake fit psd`; `wake --psd-out`'s format).
+#include "tests/fuzz/fuzz_support.h"
+#include "studies/fit/measured_records.h"
+using namespace deckwake;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = fuzz::InWorkspace("psd.csv");
+  fuzz::WriteBytes(path, data, size);
+  fuzz::ExpectInputErrorsOnly("ReadPsdCsv", [] { fit::ReadPsdCsv(path, 28.5); });
+  return 0;
+}

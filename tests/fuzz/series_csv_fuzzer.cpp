@@ -1,0 +1,11 @@
+// libFuzzer target (tests/fuzz/fuzz_support.h): a measured time history (`deckwake fit series`, the importers' records).
+#include "tests/fuzz/fuzz_support.h"
+#include "studies/fit/measured_records.h"
+using namespace deckwake;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = fuzz::InWorkspace("series.csv");
+  fuzz::WriteBytes(path, data, size);
+  fuzz::ExpectInputErrorsOnly("ReadSeriesCsv", [] { fit::ReadSeriesCsv(path); });
+  return 0;
+}

@@ -1,0 +1,11 @@
+// libFuzzer target (tests/fuzz/fuzz_support.h): a ship motion as sinusoids (.json).
+#include "tests/fuzz/fuzz_support.h"
+#include "engine/ship/ship_motion.h"
+using namespace deckwake;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = fuzz::InWorkspace("ship_motion.json");
+  fuzz::WriteBytes(path, data, size);
+  fuzz::ExpectInputErrorsOnly("ShipMotion::Load", [] { ship::ShipMotion::Load(path); });
+  return 0;
+}
