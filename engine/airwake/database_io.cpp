@@ -150,13 +150,18 @@ BoundaryLayerProfile LoadBoundaryLayer(const std::string& path, double reference
     if (!rows.empty() && !(row.height_m > rows.back().height_m)) {
       throw InputError(t.Where(r, 0), FormatNumber(row.height_m), "heights must be strictly increasing");
     }
-    if (row.height_m < 0) throw InputError(t.Where(r, 0), FormatNumber(row.height_m), "height above the sea must be >= 0");
-    if (row.speed_ratio < 0) throw InputError(t.Where(r, 1), FormatNumber(row.speed_ratio), "must be >= 0");
+    // Ranges (docs/valid_ranges.md): the marine surface layer a deck operation flies in.
+    if (row.height_m < 0 || row.height_m > 1000)
+      throw InputError(t.Where(r, 0), FormatNumber(row.height_m), "height above the sea must lie in [0, 1000] m");
+    if (row.speed_ratio < 0 || row.speed_ratio > 3)
+      throw InputError(t.Where(r, 1), FormatNumber(row.speed_ratio), "must lie in [0, 3] (ratio to the reference wind)");
     for (int i = 0; i < 3; ++i) {
       row.intensity[i] = t.At(r, 2 + i);
       row.length_m[i] = t.At(r, 5 + i);
-      if (row.intensity[i] < 0) throw InputError(t.Where(r, 2 + i), FormatNumber(row.intensity[i]), "must be >= 0");
-      if (!(row.length_m[i] > 0)) throw InputError(t.Where(r, 5 + i), FormatNumber(row.length_m[i]), "must be > 0");
+      if (row.intensity[i] < 0 || row.intensity[i] > 1)
+        throw InputError(t.Where(r, 2 + i), FormatNumber(row.intensity[i]), "must lie in [0, 1] (sigma / local mean wind)");
+      if (!(row.length_m[i] > 0) || row.length_m[i] > 10000)
+        throw InputError(t.Where(r, 5 + i), FormatNumber(row.length_m[i]), "must lie in (0, 10000] m");
     }
     rows.push_back(row);
   }

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "engine/airwake/grid_mapping.h"
+#include "engine/core/fork_join_edges.h"
 #include "engine/core/interpolation.h"
 #include "fits/psd_fit.h"
 #include "fits/spectral_filter_realization.h"
@@ -82,8 +83,10 @@ std::vector<airwake::FittedConfiguration> FitDatabase(const airwake::ShipDatabas
                                            kComponentNames[i] + " (S axes)");
       }
     std::vector<fits::PsdFit> fitted(nodes * 3);
-    tbb::parallel_for(std::size_t{0}, nodes * 3,
-                      [&](std::size_t k) { fitted[k] = fits::FitPsd(measured[k], fits::PsdModelChoice::kRational, false); });
+    const ForkJoinEdges edges;
+    const auto fit_one = [&](std::size_t k) { fitted[k] = fits::FitPsd(measured[k], fits::PsdModelChoice::kRational, false); };
+    tbb::parallel_for(std::size_t{0}, nodes * 3, edges.Task(fit_one));
+    edges.Joined();
 
     airwake::FittedConfiguration fc;
     fc.table.degrees_of_freedom = options.degrees_of_freedom;

@@ -12,6 +12,7 @@
 #include "fits/fluctuation_psd.h"
 #include "fits/spatial_correlation.h"
 #include "studies/fit/database_fit.h"
+#include "studies/trial/trial_spec.h"
 
 namespace deckwake::fit {
 namespace {
@@ -53,6 +54,12 @@ void CheckOptions(const ImportOptions& o) {
   positive("--free-stream-mps", o.free_stream_mps);
   positive("--model-scale", o.model_scale);
   positive("--wind-kt", o.wind_kt);
+  // Ranges (docs/valid_ranges.md): an incompressible wind-tunnel or CFD record of a ship's model, and
+  // the wind range of every other command.
+  if (o.free_stream_mps > 340) throw InputError("--free-stream-mps", FormatNumber(o.free_stream_mps), "must lie in (0, 340] m/s");
+  if (o.model_scale < 1 || o.model_scale > 1000)
+    throw InputError("--model-scale", FormatNumber(o.model_scale), "must lie in [1, 1000] (1 for full-scale CFD, 50 for a 1/50 model)");
+  if (o.wind_kt > 150) throw InputError("--wind-kt", FormatNumber(o.wind_kt), "must lie in (0, 150] kt");
   if (!std::isfinite(o.beta_deg) || o.beta_deg <= -180 || o.beta_deg > 180)
     throw InputError("--beta-deg", FormatNumber(o.beta_deg), "must lie in (-180, 180]");
   if (!std::isfinite(o.phi_deg) || std::abs(o.phi_deg) > 45) throw InputError("--phi-deg", FormatNumber(o.phi_deg), "must lie in [-45, 45]");
@@ -119,10 +126,21 @@ ImportedDatabase ImportProbeRecords(const ProbeRecords& r, const ImportOptions& 
                            ", U = " + FormatNumber(o.free_stream_mps) + " m/s, imported by deckwake import";
   }
 
-  // The probe grid, at full scale: rectilinear and complete.
+  // The probe grid, at full scale: inside the flight area, rectilinear and complete; every sample
+  // within 5 U on each axis (an instantaneous velocity; the mean tables' own range, 3 U, is then
+  // checked as the database is loaded).
   std::vector<double> coords[3];
-  for (const Vec3d& p : r.position_S_m)
-    for (int i = 0; i < 3; ++i) coords[i].push_back(p[i] * o.model_scale);
+  for (std::size_t p = 0; p < r.position_S_m.size(); ++p) {
+    const Vec3d full_scale = r.position_S_m[p] * o.model_scale;
+    trial::CheckPointInFlightArea(r.source + ": probe " + std::to_string(r.probe[p]) + " at full scale", full_scale, false);
+    for (int i = 0; i < 3; ++i) coords[i].push_back(full_scale[i]);
+    for (int i = 0; i < 3; ++i)
+      for (std::size_t k = 0; k < r.velocity_mps[p][i].size(); ++k)
+        if (std::abs(r.velocity_mps[p][i][k]) > 5 * o.free_stream_mps)
+          throw InputError(r.source + ": probe " + std::to_string(r.probe[p]) + ", " + "uvw"[i] + " sample " + std::to_string(k),
+                           FormatNumber(r.velocity_mps[p][i][k]) + " m/s",
+                           "must lie within 5 x --free-stream-mps (" + FormatNumber(5 * o.free_stream_mps) + " m/s)");
+  }
   std::vector<double> axes[3];
   for (int i = 0; i < 3; ++i) {
     axes[i] = DistinctSorted(coords[i]);

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "engine/core/demand.h"
+#include "engine/core/fork_join_edges.h"
 #include "kernels/rotorcraft_batch.h"
 #include "studies/trial/flight_trial.h"
 
@@ -69,14 +70,15 @@ void ForEachTrialBatch(std::span<const std::uint64_t> ids, int threads, std::siz
   DECKWAKE_DEMAND(size >= 1);
   const std::size_t batches = (ids.size() + size - 1) / size;
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batches, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t b = range.begin(); b != range.end(); ++b) {
-        const std::size_t first = b * size;
-        fly(ids.subspan(first, std::min(size, ids.size() - first)), first);
-      }
-    });
-  });
+  const ForkJoinEdges edges;
+  const auto fly_range = [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t b = range.begin(); b != range.end(); ++b) {
+      const std::size_t first = b * size;
+      fly(ids.subspan(first, std::min(size, ids.size() - first)), first);
+    }
+  };
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batches, 1), edges.Task(fly_range)); });
+  edges.Joined();
 }
 
 std::vector<TrialRecord> RunStudyTrials(const StudyContext& c, int threads, std::atomic<std::size_t>* done, std::size_t batch_size) {

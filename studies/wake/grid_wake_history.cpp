@@ -5,6 +5,7 @@
 #include <exception>
 #include <mutex>
 
+#include "engine/core/fork_join_edges.h"
 #include "engine/core/input_error.h"
 
 namespace deckwake::wake {
@@ -27,7 +28,8 @@ fit::ProbeRecords ComputeGridWakeRecords(const airwake::AirwakeModel& model, con
   // Each node alone; the first failure (the same for every node: a bad request) is rethrown.
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  tbb::parallel_for(std::size_t{0}, r.probe.size(), [&](std::size_t k) {
+  const ForkJoinEdges edges;
+  const auto sample_node = [&](std::size_t k) {
     try {
       PointWakeRequest q = request;
       q.p_SQ_S = r.position_S_m[k];
@@ -41,7 +43,9 @@ fit::ProbeRecords ComputeGridWakeRecords(const airwake::AirwakeModel& model, con
       const std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
     }
-  });
+  };
+  tbb::parallel_for(std::size_t{0}, r.probe.size(), edges.Task(sample_node));
+  edges.Joined();
   if (failure) std::rethrow_exception(failure);
   return r;
 }

@@ -5,5 +5,8 @@ namespace deckwake::testing {
 
 /// Heap allocations (operator new) made by this process so far.
 long AllocationCount();
+/// False in a ThreadSanitizer build, whose run-time defines operator new itself (no replacement, no
+/// count): the tests that count allocations skip there, saying so.
+bool AllocationsCounted();
 
 }  // namespace deckwake::testing

@@ -460,6 +460,25 @@ TEST_F(DatabaseIoTest, RejectsBoundaryLayerNotOneAtTheReferenceHeight) {
   ExpectMentions(LoadError(), {File("boundary_layer.csv"), "f(10 m) = 1.05", "must be 1 within 0.01", "reference_height_m"});
 }
 
+TEST_F(DatabaseIoTest, RejectsBoundaryLayerValuesOutsideTheirRanges) {
+  // docs/valid_ranges.md: heights [0, 1000] m, f [0, 3], intensities [0, 1], lengths (0, 10000] m.
+  // Row 5 of the file is the 40 m row (comment, header, 1 m, 10 m, 40 m); columns h_m,f,Iu,Iv,Iw,Lu_m,Lv_m,Lw_m.
+  const std::string original = testing::ReadFile(File("boundary_layer.csv"));
+  const struct {
+    int column;
+    const char* value;
+    const char* rule;
+  } cases[] = {{1, "2000", "must lie in [0, 1000] m"},
+               {2, "4", "must lie in [0, 3]"},
+               {4, "1.5", "must lie in [0, 1]"},
+               {8, "1e6", "must lie in (0, 10000] m"}};
+  for (const auto& c : cases) {
+    testing::WriteFile(File("boundary_layer.csv"), original);
+    SetCell("boundary_layer.csv", 5, c.column, c.value);
+    ExpectMentions(LoadError(), {File("boundary_layer.csv") + ":5:" + std::to_string(c.column), c.rule});
+  }
+}
+
 TEST_F(DatabaseIoTest, RejectsBadDataAxesSpec) {
   EditJson([](nlohmann::ordered_json& j) {
     ASSERT_EQ(j["data_axes"]["y"], "+y_S");

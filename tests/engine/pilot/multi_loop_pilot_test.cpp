@@ -96,6 +96,7 @@ TEST(MultiLoopPilot, IntegratorsStopWhileTheirStickRestsOnAStop) {
 }
 
 TEST(MultiLoopPilot, PackLanesFlyLikeDoublesAndAStepAllocatesNothing) {
+  if (!testing::AllocationsCounted()) GTEST_SKIP() << "a ThreadSanitizer build keeps no allocation count";
   using Pack = simd::Pack<4>;
   const PilotGainSchedule g = Schedule();
   const PilotTrim trim = Trim();

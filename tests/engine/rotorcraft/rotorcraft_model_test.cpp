@@ -128,6 +128,7 @@ TEST(RotorcraftModel, ClockwiseRotorIsTheMirrorImageOfCounterClockwise) {
 }
 
 TEST(RotorcraftModel, AStepAllocatesNothing) {
+  if (!testing::AllocationsCounted()) GTEST_SKIP() << "a ThreadSanitizer build keeps no allocation count";
   const Aircraft a = testing::MakeTestAircraft();
   StateVector<double> x = SampleState();
   const AirAtElements<double> air = AirAtElements<double>::Uniform(kWind);

@@ -96,6 +96,7 @@ TEST(SpectralFilter, TimeScaleCompressesTheSpectrum) {
 }
 
 TEST(SpectralFilter, RecordHasTheFilterPsd) {
+  if (!testing::AllocationsCounted()) GTEST_SKIP() << "a ThreadSanitizer build keeps no allocation count";
   const ContinuousFilter f = PeakedFilter();
   const double dt = 1.0 / 16.0;
   const DiscreteFilter d = Discretise(f, dt);

@@ -137,6 +137,7 @@ TEST(CosineSynthesizer, ValueIsTheSumOfCosinesAtEveryStepAcrossResyncs) {
 }
 
 TEST(CosineSynthesizer, StepsAndResyncsAllocateNothing) {
+  if (!testing::AllocationsCounted()) GTEST_SKIP() << "a ThreadSanitizer build keeps no allocation count";
   // A resync runs inside a trial's step loop (every resync_interval steps): 400 steps across 100
   // resyncs, shared and independent slots, allocate nothing.
   SynthesisOptions o = Options(64);

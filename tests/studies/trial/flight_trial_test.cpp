@@ -426,6 +426,7 @@ TEST_F(FlightTrialTest, ABatchGivesEveryTrialTheResultItHasFlownAlone) {
 }
 
 TEST_F(FlightTrialTest, TheStepLoopAllocatesNothing) {
+  if (!testing::AllocationsCounted()) GTEST_SKIP() << "a ThreadSanitizer build keeps no allocation count";
   // DESIGN.md: no heap allocation inside a step. With no history recorded, a trial's allocations
   // (set-up, trim, pilot, result) do not grow with its length: 300 steps allocate exactly as often as
   // 100 (75 as 25 for filters), for both couplings, both turbulence methods and their phases, and a rolling ship (the
