@@ -68,7 +68,7 @@ TEST(BadInputCatalogue, EveryCaseFailsWithItsMessageAndWritesNothing) {
   fs::copy_file(kRoot + "/studies/ship_motions/roll_5deg_5s.json", dir.Sub("roll.json"));
   fs::create_directories(dir.Sub("folder.json"));
   const std::vector<Case> cases = ReadCatalogue();
-  EXPECT_GE(cases.size(), 61u);  // the catalogue as written: a case lost to a malformed line fails here
+  EXPECT_GE(cases.size(), 65u);  // the catalogue as written: a case lost to a malformed line fails here
   const std::map<std::string, std::size_t> before = Snapshot(dir.path());
   for (const Case& c : cases) {
     const std::string arguments = Replace(c.arguments, "{dir}", dir.path().string());
