@@ -16,6 +16,7 @@ set_property(CACHE DECKWAKE_SANITIZE PROPERTY STRINGS "" address thread)
 option(DECKWAKE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang, DECKWAKE_SANITIZE=address)" OFF)
 
 set(deckwake_sanitizer_flags "")
+set(deckwake_sanitizer_slowdown 1)
 if(DECKWAKE_SANITIZE STREQUAL "address")
   set(deckwake_sanitizer_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined)
   set(deckwake_sanitizer_slowdown 10)

@@ -41,7 +41,9 @@ find_program(DECKWAKE_MPIRUN mpirun)
 if(DECKWAKE_MPI_BUILT AND DECKWAKE_MPIRUN)
   add_test(NAME MpiRunMatchesThreadsAndResumesAfterSigkill
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_study_test.sh $<TARGET_FILE:deckwake> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(MpiRunMatchesThreadsAndResumesAfterSigkill PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # A sanitizer build (cmake/DeckwakeSanitizers.cmake) runs a smaller killed study: the same checks.
+  set_tests_properties(MpiRunMatchesThreadsAndResumesAfterSigkill PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+                       ENVIRONMENT "DECKWAKE_SANITIZER_SLOWDOWN=${deckwake_sanitizer_slowdown}")
 else()
   message(WARNING "deckwake built without MPI or mpirun not found: the MPI study test is not built (.ci/install-packages installs OpenMPI)")
 endif()

@@ -43,9 +43,13 @@ for r in 0 1; do
 done
 
 # 2. A larger study killed mid-way and resumed on 2 ranks. The study file is copied with its
-# relative paths made absolute and 12 trials per cell (384 trials).
+# relative paths made absolute and more trials per cell.
 big="${work}/big.json"
-sed -e "s#\"\.\./#\"${source_dir}/studies/#g" -e 's/"trials_per_cell": 2/"trials_per_cell": 12/' "${smoke}" > "${big}"
+# 12 trials per cell (384 trials); 4 (128) in a sanitizer build (DECKWAKE_SANITIZER_SLOWDOWN set by
+# tests/CMakeLists.txt), which flies ten times slower: the kill after 40 records still lands mid-run.
+per_cell=12
+[ "${DECKWAKE_SANITIZER_SLOWDOWN:-1}" = 1 ] || per_cell=4
+sed -e "s#\"\.\./#\"${source_dir}/studies/#g" -e "s/\"trials_per_cell\": 2/\"trials_per_cell\": ${per_cell}/" "${smoke}" > "${big}"
 "${deckwake}" run "${big}" --out "${work}/big_threads" --threads 2 --quiet
 setsid "${mpirun_2[@]}" "${deckwake}" run "${big}" --out "${work}/big_mpi" --threads 1 --quiet &
 launcher=$!
