@@ -73,6 +73,12 @@ std::string CopySourceFolder(const std::string& relative) {
   return folder.string();
 }
 
+std::string BesideTheShippedInputs(const std::string& relative) {
+  static const bool copied = (CopySourceFolder("studies/aircraft"), CopySourceFolder("studies/ship_motions"), true);
+  (void)copied;
+  return InWorkspace(relative);
+}
+
 FixtureFile::FixtureFile(std::string path) : path_(std::move(path)), original_(ReadBytes(path_)) {
   if (original_.empty()) {
     std::fprintf(stderr, "fuzz: fixture %s is missing or empty\n", path_.c_str());

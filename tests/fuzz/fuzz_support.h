@@ -35,6 +35,11 @@ std::string ReadBytes(const std::string& path);
 /// the workspace folder of the same name; returns that folder.
 std::string CopySourceFolder(const std::string& relative);
 
+/// `relative` (e.g. "studies/flights/fuzzed.json") in the workspace, beside copies of the shipped
+/// aircraft and ship motions (studies/aircraft, studies/ship_motions, copied once), so that a trial's
+/// or a study's relative paths to them resolve as in the source tree.
+std::string BesideTheShippedInputs(const std::string& relative);
+
 /// The small test database of tests/support (36 nodes) with its first configuration alone (v50_b0),
 /// written once into the workspace: its folder.
 const std::string& FixtureDatabase();

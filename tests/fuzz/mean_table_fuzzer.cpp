@@ -1,6 +1,8 @@
-// libFuzzer target (tests/fuzz/fuzz_support.h): a configuration's mean-velocity table (mean_*.csv) inside an otherwise valid database.
-#include "tests/fuzz/fuzz_support.h"
+// libFuzzer target (tests/fuzz/fuzz_support.h): a configuration's mean-velocity table (mean_*.csv)
+// inside an otherwise valid database.
 #include "engine/airwake/database_io.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,9 @@
-// libFuzzer target (tests/fuzz/fuzz_support.h): an OpenFOAM probes output file (CASE/postProcessing/probes/0/U, `deckwake import openfoam`).
-#include "tests/fuzz/fuzz_support.h"
+// libFuzzer target (tests/fuzz/fuzz_support.h): an OpenFOAM probes output file
+// (CASE/postProcessing/probes/0/U, `deckwake import openfoam`).
 #include "engine/frames/data_axes.h"
 #include "studies/fit/openfoam_probes.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

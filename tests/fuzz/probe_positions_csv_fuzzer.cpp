@@ -1,6 +1,8 @@
-// libFuzzer target (tests/fuzz/fuzz_support.h): the importer's probe file (PROBES.csv), with a valid series file of two probes.
-#include "tests/fuzz/fuzz_support.h"
+// libFuzzer target (tests/fuzz/fuzz_support.h): the importer's probe file (PROBES.csv), with a
+// valid series file of two probes.
 #include "studies/fit/probe_records.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 namespace {

@@ -1,6 +1,8 @@
-// libFuzzer target (tests/fuzz/fuzz_support.h): the importer's series file (SERIES.csv), with a valid probe file of two probes.
-#include "tests/fuzz/fuzz_support.h"
+// libFuzzer target (tests/fuzz/fuzz_support.h): the importer's series file (SERIES.csv), with a
+// valid probe file of two probes.
 #include "studies/fit/probe_records.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

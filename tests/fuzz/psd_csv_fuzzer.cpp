@@ -1,6 +1,8 @@
-// libFuzzer target (tests/fuzz/fuzz_support.h): a PSD table (`deckwake fit psd`; `wake --psd-out`'s format).
-#include "tests/fuzz/fuzz_support.h"
+// libFuzzer target (tests/fuzz/fuzz_support.h): a PSD table (`deckwake fit psd`; `wake --psd-out`'s
+// format).
 #include "studies/fit/measured_records.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,7 @@
 // libFuzzer target (tests/fuzz/fuzz_support.h): a ship motion as a time history (.csv).
-#include "tests/fuzz/fuzz_support.h"
 #include "engine/ship/ship_motion.h"
+#include "tests/fuzz/fuzz_support.h"
+
 using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
