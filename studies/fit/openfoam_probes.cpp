@@ -61,6 +61,9 @@ ProbeFile ReadOne(const std::string& path) {
       std::getline(header, rest);
       // "# Probe 3 (x y z)" defines probe 3; "#  Probe  0  1  2" (the column header) has no parenthesis.
       if (rest.find('(') == std::string::npos) continue;
+      // A probe declared after records began would leave those rows short of its vector.
+      if (!f.times.empty())
+        throw InputError(where, line, "a probe declared after the first data row: every '# Probe' line comes before the records");
       if (rest.find("Not Found") != std::string::npos)
         throw InputError(where, line, "a probe outside the mesh has no record: move it or remove it from the case");
       if (!Numbers(rest, v) || v.size() != 4 || v[0] != static_cast<double>(f.positions.size()))

@@ -75,5 +75,22 @@ TEST(OpenFoamProbes, NonUniformSamplingAndMissingProbesAreRefused) {
   EXPECT_THROW(ReadOpenFoamProbes(other.Sub("nowhere"), "probes", kIdentity), InputError);
 }
 
+TEST(OpenFoamProbes, AProbeDeclaredAfterTheRecordsBeganIsRefused) {
+  // Found by the fuzzer (tests/fuzz/corpus/openfoam_probes/probe_after_rows_U): the rows before a
+  // late '# Probe 1' line hold one probe's vector, and reading them for two ran past their end.
+  testing::TemporaryDirectory dir;
+  std::string text = "# Probe 0 (1 2 3)\n";
+  for (int k = 0; k < 20; ++k) text += std::to_string(k / 10.0) + " (10 0 0)\n";
+  text += "# Probe 1 (4 5 6)\n";
+  WriteCase(dir, "0", text);
+  try {
+    ReadOpenFoamProbes(dir.Sub("case"), "probes", kIdentity);
+    FAIL() << "a late probe accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("0/U:22"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("after the first data row"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace deckwake::fit
