@@ -238,7 +238,8 @@ void ParseFacesAndValidity(const io::JsonObject& root, ShipDatabase& db) {
 
 ShipDatabase LoadShipDatabase(const std::string& directory) {
   const fs::path dir(directory);
-  if (!fs::is_directory(dir)) throw InputError(directory, "", "is not a directory holding a ship database (ship.json)");
+  std::error_code unreadable;  // a path the OS refuses (too long, a loop) is not a database either
+  if (!fs::is_directory(dir, unreadable)) throw InputError(directory, "", "is not a directory holding a ship database (ship.json)");
   const std::string ship_path = (dir / "ship.json").string();
   const nlohmann::json root_json = io::ReadJsonFile(ship_path);
   const io::JsonObject root(root_json, ship_path);

@@ -44,7 +44,9 @@ std::string CsvTable::Where(std::size_t row, std::size_t column) const {
 }
 
 CsvTable ReadCsvTable(const std::string& path, const std::vector<std::string>& expected_columns) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not a CSV file");
+  // The error_code form: a path the OS refuses (too long, a loop) is then the open's InputError below.
+  std::error_code not_a_directory;
+  if (std::filesystem::is_directory(path, not_a_directory)) throw InputError(path, "", "is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot be opened for reading (missing file?)");
   std::stringstream buffer;

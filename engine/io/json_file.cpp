@@ -30,7 +30,9 @@ std::string LineColumn(const std::string& text, std::size_t byte) {
 }  // namespace
 
 nlohmann::json ReadJsonFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not a JSON file");
+  // The error_code form: a path the OS refuses (too long, a loop) is then the open's InputError below.
+  std::error_code not_a_directory;
+  if (std::filesystem::is_directory(path, not_a_directory)) throw InputError(path, "", "is a directory, not a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot be opened for reading (missing file?)");
   std::stringstream buffer;

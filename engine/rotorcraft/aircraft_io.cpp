@@ -429,7 +429,10 @@ Aircraft LoadAircraft(const std::string& path) {
   // A mirror image (aircraft_mirror.h): its own name and words, every number from the base file.
   RequireAircraftFormat(root);
   root.RejectUnknownKeys({"format", "format_version", "name", "description", "mirror_of"});
-  if (std::filesystem::exists(base_path) && std::filesystem::equivalent(base_path, path))
+  // The error_code forms (found by the fuzzer: a mirror_of name too long for the OS threw from the
+  // library); a base that cannot be reached is then ReadJsonFile's InputError below.
+  std::error_code unreachable;
+  if (std::filesystem::exists(base_path, unreachable) && std::filesystem::equivalent(base_path, path, unreachable))
     throw InputError(root.FieldWhere("mirror_of"), root.String("mirror_of"), "names this file itself");
   const nlohmann::json base_json = io::ReadJsonFile(base_path);
   const JsonObject base_root(base_json, base_path);
