@@ -158,8 +158,12 @@ TrialRow ParseTrialRow(const std::string& line, const std::string& where, const 
     return v;
   };
   TrialRow r;
-  r.id = static_cast<std::uint64_t>(number_of(0));
-  if (r.id >= c.cells.size() * c.study.trials_per_cell) throw InputError(where, cells[0], "is not a trial id of this study");
+  // A whole number in range before the cast (found by the fuzzer: a negative or huge id made the
+  // conversion undefined behaviour).
+  const double id = number_of(0);
+  if (!(id >= 0 && id < static_cast<double>(c.cells.size() * c.study.trials_per_cell)) || id != std::floor(id))
+    throw InputError(where, cells[0], "is not a trial id of this study");
+  r.id = static_cast<std::uint64_t>(id);
   r.draw.start_offset_m = {number_of(10), number_of(11), number_of(12)};
   r.draw.start_speed_offset_kt = number_of(13);
   r.draw.pilot_delay_s = number_of(14);
