@@ -7,7 +7,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::CopySourceFolder("studies/aircraft") + "/fuzzed.json";
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("LoadAircraft", [] { rotorcraft::LoadAircraft(path); });
+  fuzz::FuzzFile(path, data, size, "LoadAircraft", [] { rotorcraft::LoadAircraft(path); });
   return 0;
 }

@@ -61,6 +61,10 @@ class FixtureFile {
   std::string path_, original_;
 };
 
+/// Writes the fuzzer's bytes to `path` and runs `read` (which reads that file) under the contract.
+template <class Read>
+void FuzzFile(const std::string& path, const std::uint8_t* data, std::size_t size, const char* reader, Read&& read);
+
 /// Runs `read` under the contract above.
 template <class Read>
 void ExpectInputErrorsOnly(const char* reader, Read&& read) {
@@ -78,9 +82,14 @@ void ExpectInputErrorsOnly(const char* reader, Read&& read) {
 }
 
 template <class Read>
-void FixtureFile::Fuzz(const std::uint8_t* data, std::size_t size, const char* reader, Read&& read) {
-  WriteBytes(path_, data, size);
+void FuzzFile(const std::string& path, const std::uint8_t* data, std::size_t size, const char* reader, Read&& read) {
+  WriteBytes(path, data, size);
   ExpectInputErrorsOnly(reader, read);
+}
+
+template <class Read>
+void FixtureFile::Fuzz(const std::uint8_t* data, std::size_t size, const char* reader, Read&& read) {
+  FuzzFile(path_, data, size, reader, read);
   WriteBytes(path_, original_);
 }
 

@@ -21,7 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return path;
   }();
   static const std::string probes = fuzz::InWorkspace("probes.csv");
-  fuzz::WriteBytes(probes, data, size);
-  fuzz::ExpectInputErrorsOnly("ReadProbeCsv", [] { fit::ReadProbeCsv(probes, series); });
+  fuzz::FuzzFile(probes, data, size, "ReadProbeCsv", [] { fit::ReadProbeCsv(probes, series); });
   return 0;
 }

@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return path;
   }();
   static const std::string series = fuzz::InWorkspace("series.csv");
-  fuzz::WriteBytes(series, data, size);
-  fuzz::ExpectInputErrorsOnly("ReadProbeCsv", [] { fit::ReadProbeCsv(probes, series); });
+  fuzz::FuzzFile(series, data, size, "ReadProbeCsv", [] { fit::ReadProbeCsv(probes, series); });
   return 0;
 }

@@ -7,7 +7,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::InWorkspace("psd.csv");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("ReadPsdCsv", [] { fit::ReadPsdCsv(path, 28.5); });
+  fuzz::FuzzFile(path, data, size, "ReadPsdCsv", [] { fit::ReadPsdCsv(path, 28.5); });
   return 0;
 }

@@ -7,7 +7,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::InWorkspace("series.csv");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("ReadSeriesCsv", [] { fit::ReadSeriesCsv(path); });
+  fuzz::FuzzFile(path, data, size, "ReadSeriesCsv", [] { fit::ReadSeriesCsv(path); });
   return 0;
 }

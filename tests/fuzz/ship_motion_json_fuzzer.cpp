@@ -6,7 +6,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::InWorkspace("ship_motion.json");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("ShipMotion::Load", [] { ship::ShipMotion::Load(path); });
+  fuzz::FuzzFile(path, data, size, "ShipMotion::Load", [] { ship::ShipMotion::Load(path); });
   return 0;
 }

@@ -7,7 +7,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::BesideTheShippedInputs("studies/examples/fuzzed.json");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("LoadStudySpec", [] { study::LoadStudySpec(path); });
+  fuzz::FuzzFile(path, data, size, "LoadStudySpec", [] { study::LoadStudySpec(path); });
   return 0;
 }

@@ -7,7 +7,6 @@ using namespace deckwake;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::BesideTheShippedInputs("studies/flights/fuzzed.json");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("LoadTrialSpec", [] { trial::LoadTrialSpec(path); });
+  fuzz::FuzzFile(path, data, size, "LoadTrialSpec", [] { trial::LoadTrialSpec(path); });
   return 0;
 }

@@ -9,7 +9,6 @@ using namespace deckwake;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzz::StudyFixture& fixture = fuzz::TheStudyFixture();
   static const std::string path = fuzz::InWorkspace("trials.csv");
-  fuzz::WriteBytes(path, data, size);
-  fuzz::ExpectInputErrorsOnly("ReadTrialsCsv", [&] { study::ReadTrialsCsv(path, fixture.context()); });
+  fuzz::FuzzFile(path, data, size, "ReadTrialsCsv", [&] { study::ReadTrialsCsv(path, fixture.context()); });
   return 0;
 }
