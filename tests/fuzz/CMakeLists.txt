@@ -3,7 +3,7 @@
 # Each target `<name>_fuzzer` has its seed corpus in corpus/<name>/ (small files cut from the shipped
 # ones, and inputs that once found a defect); run_fuzzers.sh runs them all for a time or a number of
 # executions, and the test FuzzCorpus.<name> replays the corpus once, in the sanitizer build's ctest.
-add_library(deckwake_fuzz_support STATIC fuzz_support.cpp study_fixture.cpp ../support/test_database.cpp)
+add_library(deckwake_fuzz_support STATIC fuzz_support.cpp study_fixture.cpp ../support/test_database.cpp ../support/temporary_directory.cpp)
 target_link_libraries(deckwake_fuzz_support PUBLIC deckwake_studies)
 target_compile_definitions(deckwake_fuzz_support PUBLIC DECKWAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -2,11 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 #include "engine/airwake/database_io.h"
 #include "studies/fit/database_fit.h"
+#include "tests/support/temporary_directory.h"
 #include "tests/support/test_database.h"
 
 namespace deckwake::fuzz {
@@ -59,13 +59,6 @@ void WriteBytes(const std::string& path, const std::string& bytes) {
   WriteBytes(path, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
 }
 
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string CopySourceFolder(const std::string& relative) {
   const fs::path folder = FolderInWorkspace(relative);
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(DECKWAKE_SOURCE_DIR) / relative))
@@ -79,7 +72,7 @@ std::string BesideTheShippedInputs(const std::string& relative) {
   return InWorkspace(relative);
 }
 
-FixtureFile::FixtureFile(std::string path) : path_(std::move(path)), original_(ReadBytes(path_)) {
+FixtureFile::FixtureFile(std::string path) : path_(std::move(path)), original_(testing::ReadFile(path_)) {
   if (original_.empty()) {
     std::fprintf(stderr, "fuzz: fixture %s is missing or empty\n", path_.c_str());
     std::abort();

@@ -29,8 +29,6 @@ std::string FolderInWorkspace(const std::string& name);
 /// Writes `size` bytes to `path`, replacing it.
 void WriteBytes(const std::string& path, const std::uint8_t* data, std::size_t size);
 void WriteBytes(const std::string& path, const std::string& bytes);
-/// Reads a whole file (the fixtures' originals, to restore them after an execution).
-std::string ReadBytes(const std::string& path);
 /// Copies every regular file of the source tree's folder `relative` (e.g. "studies/aircraft") into
 /// the workspace folder of the same name; returns that folder.
 std::string CopySourceFolder(const std::string& relative);

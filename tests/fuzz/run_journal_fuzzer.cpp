@@ -19,7 +19,7 @@ using namespace deckwake;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzz::StudyFixture& fixture = fuzz::TheStudyFixture();
   static const std::string path = fixture.run + "/journal";
-  std::string journal = fixture.header;
+  std::string journal = fixture.header + "\n";
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::size_t begin = 0;
   while (begin < text.size()) {
@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::ExpectInputErrorsOnly("RecoverJournalFile", [&] {
     std::vector<bool> seen(fixture.context().cells.size() * fixture.spec.trials_per_cell, false);
     std::vector<study::TrialRow> rows;
-    study::RecoverJournalFile(path, fixture.header.substr(0, fixture.header.size() - 1), fixture.context(), seen, rows);
+    study::RecoverJournalFile(path, fixture.header, fixture.context(), seen, rows);
   });
   return 0;
 }

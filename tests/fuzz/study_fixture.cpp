@@ -5,13 +5,14 @@
 #include "engine/airwake/database_io.h"
 #include "engine/rotorcraft/aircraft_io.h"
 #include "tests/fuzz/fuzz_support.h"
+#include "tests/support/temporary_directory.h"
 
 namespace deckwake::fuzz {
 
 namespace {
 
 std::string WorkspaceStudy() {
-  nlohmann::json study = nlohmann::json::parse(ReadBytes(DECKWAKE_SOURCE_DIR "/tests/fuzz/fixtures/journal_study.json"));
+  nlohmann::json study = nlohmann::json::parse(testing::ReadFile(DECKWAKE_SOURCE_DIR "/tests/fuzz/fixtures/journal_study.json"));
   study["ship_database"] = FixtureDatabase();
   study["aircraft"] = CopySourceFolder("studies/aircraft") + "/lynx.json";
   const std::string path = InWorkspace("journal_study.json");
@@ -28,7 +29,8 @@ StudyFixture::StudyFixture()
       flight(spec, db, aircraft),
       run(FolderInWorkspace("run")) {
   { study::Journal fresh(run, flight.context(), info, /*resume=*/false); }  // writes the header alone
-  header = ReadBytes(run + "/journal");
+  header = testing::ReadFile(run + "/journal");
+  header.pop_back();  // its newline
 }
 
 const StudyFixture& TheStudyFixture() {

@@ -21,7 +21,7 @@ struct StudyFixture {
   study::StudyFlight flight;
   study::RunInfo info;
   std::string run;     ///< a run directory in the workspace
-  std::string header;  ///< the first line of this study's journal (its newline included)
+  std::string header;  ///< the first line of this study's journal, without its newline
   const study::StudyContext& context() const { return flight.context(); }
 };
 
