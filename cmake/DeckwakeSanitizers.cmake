@@ -5,7 +5,9 @@
 #   DECKWAKE_SANITIZE=thread   ThreadSanitizer (CI runs the study runner's tests under it)
 #   DECKWAKE_BUILD_FUZZERS=ON  the libFuzzer targets of tests/fuzz/ (clang only, with address): the
 #                              libraries get libFuzzer's coverage hooks (-fsanitize=fuzzer-no-link) so
-#                              that one build serves both the test suite and the fuzzers.
+#                              that one build serves both the test suite and the fuzzers; the
+#                              solvers and the flying are left out of those hooks
+#                              (.ci/sanitizers/coverage_ignorelist.txt).
 #
 # Undefined behaviour aborts (-fno-sanitize-recover) so that a test meeting it fails rather than
 # printing a line nobody reads. The flags go to every target of this project through the directory
@@ -35,6 +37,8 @@ if(DECKWAKE_BUILD_FUZZERS)
     message(FATAL_ERROR "DECKWAKE_BUILD_FUZZERS=ON needs DECKWAKE_SANITIZE=address (the fuzzers run under ASan+UBSan)")
   endif()
   list(APPEND deckwake_sanitizer_flags -fsanitize=fuzzer-no-link)
+  # The solvers and the flying keep ASan and UBSan but not the coverage hooks (the list says why).
+  add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/.ci/sanitizers/coverage_ignorelist.txt)
 endif()
 
 if(deckwake_sanitizer_flags)

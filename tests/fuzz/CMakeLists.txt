@@ -12,6 +12,12 @@ set(deckwake_fuzz_targets
   aircraft trial study ship_motion_json ship_motion_csv
   series_csv psd_csv probe_positions_csv probe_series_csv openfoam_probes run_journal trials_csv)
 foreach(name IN LISTS deckwake_fuzz_targets)
+  # Git keeps no empty folder: a target whose seeds were never committed would have no corpus in a
+  # clone (and its replay fail there alone), so the configuration refuses it here.
+  file(GLOB seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*")
+  if(NOT seeds)
+    message(FATAL_ERROR "tests/fuzz/corpus/${name}/ holds no seed input: commit at least one for ${name}_fuzzer")
+  endif()
   add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
   target_link_libraries(${name}_fuzzer PRIVATE deckwake_fuzz_support)
   target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
