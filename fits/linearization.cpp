@@ -167,20 +167,40 @@ void EulerStateOfTrim(const TrimResult& t, double* xe) {
   xe[19] = t.state[state::kGovernor];
 }
 
-Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimResult& t) {
-  double xe[kLinear], u[4];
-  EulerStateOfTrim(t, xe);
-  for (int i = 0; i < 4; ++i) u[i] = t.controls[i];
-
+// A and B of `a`'s model at the trim point (xe, u), exact through ceres::Jet.
+void JacobianAt(const Aircraft& a, const FlightCondition& c, const double* xe, const double* u, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
   using Jet = ceres::Jet<double, kLinear + 4>;
   Jet xj[kLinear], uj[4], fj[kLinear];
   for (int i = 0; i < kLinear; ++i) xj[i] = Jet(xe[i], i);
   for (int i = 0; i < 4; ++i) uj[i] = Jet(u[i], kLinear + i);
   EulerModel(a, c, xj, uj, fj);
-  Eigen::MatrixXd A(kLinear, kLinear), B(kLinear, 4);
+  A.resize(kLinear, kLinear);
+  B.resize(kLinear, 4);
   for (int i = 0; i < kLinear; ++i) {
     for (int j = 0; j < kLinear; ++j) A(i, j) = fj[i].v[j];
     for (int j = 0; j < 4; ++j) B(i, j) = fj[i].v[kLinear + j];
+  }
+}
+
+Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimResult& t) {
+  double xe[kLinear], u[4];
+  EulerStateOfTrim(t, xe);
+  for (int i = 0; i < 4; ++i) u[i] = t.controls[i];
+  Eigen::MatrixXd A, B;
+  JacobianAt(a, c, xe, u, A, B);
+  // The quasi-steady rotor's low-frequency limit: the disc follows the shaft, so the blades' flap
+  // inertia rides with the airframe as a rigid mass (the aircraft file's whole inertia) and the hub's
+  // angular accelerations leave the flapping (FlapInertialTerms::hub_angular_acceleration off). The
+  // full coupled model with the term on has the same slow modes (within 1 %, the Lynx's hover roll
+  // subsidence -15.92 /s both ways), but residualising its flapping as if it had no lag drops the
+  // blades' inertial reaction and doubles L_p (docs/rotorcraft_model.md, "Minor flapping terms").
+  // The trim is the same point for both: the term acts through the body's angular acceleration,
+  // zero at trim.
+  Eigen::MatrixXd A_slow = A, B_slow = B;
+  if (a.main_rotor.flap_terms.hub_angular_acceleration) {
+    Aircraft rigid_blades = a;
+    rigid_blades.main_rotor.flap_terms.hub_angular_acceleration = false;
+    JacobianAt(rigid_blades, c, xe, u, A_slow, B_slow);
   }
 
   Linearization L;
@@ -191,9 +211,9 @@ Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimR
   SortedEigen(A, L.eigenvalues_full, L.modes_full);
 
   // The model's own basis: every rotor state residualised; the other: the inflow harmonics held.
-  const RigidModel own = ResidualiseRotor(A, B, {});
+  const RigidModel own = ResidualiseRotor(A_slow, B_slow, {});
   L.derivatives = DerivativesByName(own, xe);
-  L.derivatives_harmonics_held = DerivativesByName(ResidualiseRotor(A, B, {kLambdaS, kLambdaC}), xe);
+  L.derivatives_harmonics_held = DerivativesByName(ResidualiseRotor(A_slow, B_slow, {kLambdaS, kLambdaC}), xe);
   // Padfield's 8 states: u w q theta v p phi r (psi dropped: it does not feed back).
   const int order[8] = {0, 2, 4, 7, 1, 3, 6, 5};
   Eigen::MatrixXd A8(8, 8), B8(8, 4);

@@ -18,6 +18,10 @@ struct Linearization {
   std::vector<std::string> state_names;    ///< full model: u v w p q r phi theta psi, then the rotor states
   std::vector<std::string> control_names;  ///< theta0 theta1s theta1c theta0T
   std::vector<std::vector<double>> A, B;   ///< full model, SI and radians
+  // The rigid-body model and the derivatives below are residualised from the full model's
+  // low-frequency limit, in which the blades' flap inertia rides with the airframe (the hub's
+  // angular accelerations out of the flapping, linearization.cpp); A, B and eigenvalues_full are of
+  // the full model as it flies.
   std::vector<std::string> rigid_state_names;  ///< u w q theta v p phi r (Padfield's order)
   std::vector<std::vector<double>> A_rigid, B_rigid;
   std::vector<std::complex<double>> eigenvalues_rigid, eigenvalues_full;  ///< sorted by real part

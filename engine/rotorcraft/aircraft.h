@@ -25,11 +25,11 @@ struct FlapInertialTerms {
   /// The hub's roll and pitch accelerations in the cyclic flapping, (1 + e S/I)(p_dot sin psi + q_dot
   /// cos psi), with the blades' flap inertia N_b (I_b + e S_beta) / 2 about the hub's roll and pitch
   /// axes taken out of the airframe's (AirframeInertiaOf), where the aircraft file's whole inertia
-  /// carries it as a rigid mass: the two together, or the blades' inertia would count twice. Off in
-  /// the model, on only to measure it (tests/verification/flap_minor_terms_verification_test.cpp):
-  /// with it the quasi-steady derivatives lose the blades' inertia that only acceleration
-  /// derivatives would give back (docs/rotorcraft_model.md, "Minor flapping terms").
-  bool hub_angular_acceleration = false;
+  /// carries it as a rigid mass: the two together, or the blades' inertia would count twice (without
+  /// them the regressing flap mode's natural frequency is 19-48 % low). The quasi-steady derivatives
+  /// are taken with it off, the low-frequency limit in which the blades ride with the airframe
+  /// (fits/linearization.h; tests/verification/flap_minor_terms_verification_test.cpp).
+  bool hub_angular_acceleration = true;
 };
 
 /// Which couplings of the main rotor to the body's rates and to its own wake the model carries

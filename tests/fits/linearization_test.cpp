@@ -158,8 +158,13 @@ TEST(Linearization, BothDerivativeBasesAreTheQuasiSteadyResponseOfTheNonlinearMo
   // Each basis (linearization.h) against central differences of the nonlinear model with its rotor
   // states re-solved to their quasi-steady values: the model's own basis re-solves all of them,
   // the other holds lambda_s and lambda_c at trim. Tolerance: the difference quotient's O(h^2)
-  // truncation and the Newton solve's round-off, well below 1e-4 relative at h = 1e-4.
+  // truncation and the Newton solve's round-off, well below 1e-4 relative at h = 1e-4. Both are
+  // residualised from the low-frequency limit, the blades riding with the airframe: the model with
+  // the hub's angular accelerations out of the flapping (linearization.h).
   const Aircraft a = testing::MakeTestAircraft();
+  ASSERT_TRUE(a.main_rotor.flap_terms.hub_angular_acceleration);
+  Aircraft slow = a;
+  slow.main_rotor.flap_terms.hub_angular_acceleration = false;
   const char* names[6] = {"u", "v", "w", "p", "q", "r"};
   const char* rows[6] = {"X", "Y", "Z", "L", "M", "N"};
   for (double v : {0.0, 80.0}) {
@@ -174,8 +179,8 @@ TEST(Linearization, BothDerivativeBasesAreTheQuasiSteadyResponseOfTheNonlinearMo
       const auto& derivatives = held ? L.derivatives_harmonics_held : L.derivatives;
       for (int j : {3, 4, 5}) {  // p, q, r: where the inflow harmonics matter most
         const double h = 1e-4;
-        const std::vector<double> fp = QuasiSteadyBodyRates(a, c, t, j, h, held_states);
-        const std::vector<double> fm = QuasiSteadyBodyRates(a, c, t, j, -h, held_states);
+        const std::vector<double> fp = QuasiSteadyBodyRates(slow, c, t, j, h, held_states);
+        const std::vector<double> fm = QuasiSteadyBodyRates(slow, c, t, j, -h, held_states);
         for (int i = 3; i < 6; ++i) {
           const double numeric = (fp[i] - fm[i]) / (2 * h);
           const double analytic = derivatives.at(std::string(rows[i]) + names[j]);

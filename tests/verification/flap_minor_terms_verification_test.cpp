@@ -13,11 +13,13 @@
 // issue 10's 2 % test, so they are in the model. The
 // bounds are those measured values, rounded up (regression guards). The weight's coning change in
 // hover is checked against its closed form. The hub's angular-acceleration terms, with the blades'
-// flap inertia taken out of the airframe's as they require, are not in the model; switched on they
-// move the quasi-steady derivatives by up to 4 times the derivative (Lynx M_p, which changes sign;
-// L_p doubles), 1.1 times (Bo-105 M_p) and 2.5 times (UH-60A L_p), and the regressing flap mode
-// (|lambda| 6-13 rad/s) by 26-83 %: the quasi-steady basis then lacks the blades' inertia, which only
-// acceleration derivatives would restore (docs/rotorcraft_model.md).
+// flap inertia taken out of the airframe's as they require, are in the model too: without them the
+// blades' inertia counts twice and the regressing flap mode (|lambda| 11-20 rad/s) is 19-48 % slow,
+// while every slow mode of the full model (|lambda| < 3 rad/s) stays within 2 % (4 % on the UH-60A).
+// The quasi-steady derivatives are residualised from the model's low-frequency limit, the blades
+// riding with the airframe (fits/linearization.h), so the term leaves every derivative exactly as
+// it was; residualising the model with the term as if the flapping had no lag would double the
+// Lynx's L_p (docs/rotorcraft_model.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,32 +89,44 @@ TEST_P(FlapMinorTerms, EachTermsShareOfTheDerivativesAndModes) {
       rotorcraft::Aircraft without = full;
       rotorcraft::FlapInertialTerms& f = without.main_rotor.flap_terms;
       const char* names[4] = {"blade weight and heave", "offset in gyroscopic terms", "Omega - r in stiffness",
-                              "hub angular acceleration on"};
+                              "hub angular acceleration"};
       const char* name = names[term];
       bool* switches[4] = {&f.blade_weight_and_heave, &f.offset_in_gyroscopic_terms, &f.inertial_spin_in_stiffness, &f.hub_angular_acceleration};
-      *switches[term] = !*switches[term];  // the first three off; the fourth, not in the model, on
+      *switches[term] = false;
       const fits::TrimResult tw = fits::Trim(without, c);
       ASSERT_TRUE(tw.converged) << tw.failure;
-      const Change change = Compare(base, fits::Linearize(without, c, tw));
+      // The hub's angular accelerations act through the body's, zero at trim: the same trim (to the
+      // solver's round-off), and the model without them is linearised at the very same point.
+      if (term == 3) {
+        for (int i = 0; i < 4; ++i) EXPECT_NEAR(tw.controls[i], t.controls[i], 1e-9) << GetParam() << " control " << i;
+      }
+      const fits::Linearization lw = fits::Linearize(without, c, term == 3 ? t : tw);
+      const Change change = Compare(base, lw);
       std::printf("%-6s %3.0f kt  %-27s worst derivative change %.2f of 2 %% (%s), worst mode change %.2f of 2 %% (%.2f%+.2fi /s)\n",
                   GetParam(), speed_kt, name, change.derivative, change.worst.c_str(), change.frequency, change.worst_mode.real(),
                   change.worst_mode.imag());
-      // Bounds in units of 2 %: the measured sizes above, rounded up.
       const std::string aircraft = GetParam();
+      if (term == 3) {
+        // The derivatives come from the low-frequency limit, which is the model without the term: the same.
+        EXPECT_EQ(change.derivative, 0.0) << GetParam() << " " << speed_kt << " kt";
+        // It is in the model for the regressing flap mode, which it moves by far more than 2 %...
+        EXPECT_GT(change.frequency, 5.0) << GetParam() << " " << speed_kt << " kt";
+        // ...and it leaves the slow modes of the full model, what the pilot flies, within 2 % (the
+        // UH-60A's within 4 %: its hover root at -1.31 /s moves to -1.36 /s).
+        // (Each slow mode is matched with the nearest of all the other model's modes.)
+        fits::Linearization slow_base = base;
+        std::erase_if(slow_base.eigenvalues_full, [](const std::complex<double>& l) { return std::abs(l) >= 3.0; });
+        const Change slow = Compare(slow_base, lw);
+        EXPECT_LT(slow.frequency, aircraft == "uh60a" ? 2.0 : 1.0) << GetParam() << " " << speed_kt << " kt: " << slow.worst_mode;
+        continue;
+      }
+      // Bounds in units of 2 %: the measured sizes above, rounded up.
       const bool articulated = aircraft == "uh60a";
       const double spin_bound = aircraft == "lynx" ? 2.0 : aircraft == "bo105" ? 7.5 : 13.5;
-      const double acceleration_bound = aircraft == "lynx" ? 206.0 : aircraft == "bo105" ? 57.0 : 124.0;
-      const double acceleration_mode_bound = aircraft == "lynx" ? 30.0 : aircraft == "bo105" ? 13.5 : 42.0;
-      const double derivative_bound[4] = {1.0, articulated ? 4.0 : 1.0, spin_bound, acceleration_bound};
-      const double frequency_bound[4] = {articulated ? 1.3 : 1.0, articulated ? 2.7 : 1.0, 1.0, acceleration_mode_bound};
+      const double derivative_bound[3] = {1.0, articulated ? 4.0 : 1.0, spin_bound};
+      const double frequency_bound[3] = {articulated ? 1.3 : 1.0, articulated ? 2.7 : 1.0, 1.0};
       EXPECT_LT(change.derivative, derivative_bound[term]) << GetParam() << " " << speed_kt << " kt, " << name;
       EXPECT_LT(change.frequency, frequency_bound[term]) << GetParam() << " " << speed_kt << " kt, " << name;
-      // The hub's angular acceleration (with its airframe-inertia share) is far past issue 10's 2 %, so
-      // it cannot be neglected on that ground: the record of why it is still open.
-      if (term == 3) {
-        EXPECT_GT(change.derivative, 10.0) << GetParam();
-        EXPECT_GT(change.frequency, 5.0) << GetParam();
-      }
     }
   }
 }

@@ -192,7 +192,7 @@ TEST(RotorcraftModel, EngineTorqueIsInternalAboutTheShaft) {
 }
 
 TEST(RotorcraftModel, HubAngularAccelerationPairsWithTheAirframesFlapInertiaShare) {
-  // FlapInertialTerms::hub_angular_acceleration (off in the model, on only to measure it): the
+  // FlapInertialTerms::hub_angular_acceleration (on in the model; off, as measured against): the
   // cyclic flapping takes (1 + e S/I) q_dot into beta1c'' and (1 + e S/I) p_dot into beta1s'' (a disc
   // with no spring and no air stays put in space), and the airframe gives up the blades' flap
   // inertia about the hub's roll and pitch axes, N_b (I_b + e S) / 2, so that it is counted once.
@@ -200,6 +200,7 @@ TEST(RotorcraftModel, HubAngularAccelerationPairsWithTheAirframesFlapInertiaShar
   a.main_rotor.shaft_tilt_forward_rad = 0;
   a.main_rotor.shaft_tilt_lateral_rad = 0;
   a.Ixz_kgm2 = 0;
+  a.main_rotor.flap_terms.hub_angular_acceleration = false;
   const Vec3d k = MainRotorSpinAxis_B(a.main_rotor);
   const AirframeInertia rigid = AirframeInertiaOf(a, k);
   double flap[3] = {1, 2, 3};
