@@ -197,11 +197,7 @@ Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimR
   // The trim is the same point for both: the term acts through the body's angular acceleration,
   // zero at trim.
   Eigen::MatrixXd A_slow = A, B_slow = B;
-  if (a.main_rotor.flap_terms.hub_angular_acceleration) {
-    Aircraft rigid_blades = a;
-    rigid_blades.main_rotor.flap_terms.hub_angular_acceleration = false;
-    JacobianAt(rigid_blades, c, xe, u, A_slow, B_slow);
-  }
+  if (a.main_rotor.flap_terms.hub_angular_acceleration) JacobianAt(LowFrequencyLimit(a), c, xe, u, A_slow, B_slow);
 
   Linearization L;
   L.state_names.assign(kNames, kNames + kLinear);

@@ -114,8 +114,14 @@ TrimResult Trim(const Aircraft& a, const FlightCondition& c, const std::array<do
     z[12] = 1.2 * weight * z[9] * omega_R / a.main_rotor.omega_rad_s;
   }
 
+  // Solved on the model's low-frequency limit, whose residuals are the plain ones: the body rates are
+  // zero here (AssembleState) and the angular acceleration is a residual, so the hub's angular
+  // accelerations in the flapping add nothing at the solution, but away from it they mix the moment
+  // residuals into the flapping's and change the solver's path (7 of the approach study's dispersed
+  // starts failed to trim with them, 5 without). The trim is then checked on the model as it flies.
+  const Aircraft solved = LowFrequencyLimit(a);
   ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TrimResidual, kUnknowns, kUnknowns>(new TrimResidual{a, c}),
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TrimResidual, kUnknowns, kUnknowns>(new TrimResidual{solved, c}),
                            nullptr, z);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;

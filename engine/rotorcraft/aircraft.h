@@ -195,4 +195,13 @@ struct Aircraft {
   EngineParameters engine;
 };
 
+/// The model's low-frequency limit: the disc follows the shaft and the blades' flap inertia rides
+/// with the airframe as a rigid mass (FlapInertialTerms::hub_angular_acceleration off). It has the
+/// model's own equilibria at zero body rate, the term acting through the body's angular acceleration;
+/// trims are solved and quasi-steady derivatives taken on it (fits/trim.cpp, fits/linearization.cpp).
+inline Aircraft LowFrequencyLimit(Aircraft a) {
+  a.main_rotor.flap_terms.hub_angular_acceleration = false;
+  return a;
+}
+
 }  // namespace deckwake::rotorcraft
