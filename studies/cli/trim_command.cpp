@@ -265,10 +265,13 @@ int RunLinearize(const TrimOptions& o) {
     for (const auto& [name, value] : derivatives) d[name] = value;
     return d;
   };
-  // Two bases (fits/linearization.h), each named, so that a published set is compared on its own.
+  // Two bases (fits/linearization.h), each named, so that a published set is compared on its own;
+  // both residualised from the model's low-frequency limit, the blades riding with the airframe.
   j["derivative_bases"] = {
       {"derivatives", "the model's own: every rotor state residualised (flapping, lambda0, lambda_s, lambda_c, rotor speed, "
-                      "governor); A_rigid, B_rigid and eigenvalues are on this basis"},
+                      "governor) in its low-frequency limit, the blades' flap inertia riding with the airframe (the hub's "
+                      "angular accelerations out of the flapping); A_rigid, B_rigid, eigenvalues and modes are on this basis, "
+                      "A, B, eigenvalues_full and modes_full are of the full model"},
       {"derivatives_harmonics_held", "the inflow harmonics lambda_s, lambda_c held at trim, the other rotor states residualised: "
                                      "the basis of Helisim and GenHel derivative sets"}};
   j["derivatives"] = named(L.derivatives);
