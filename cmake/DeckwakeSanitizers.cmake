@@ -7,7 +7,7 @@
 #                              libraries get libFuzzer's coverage hooks (-fsanitize=fuzzer-no-link) so
 #                              that one build serves both the test suite and the fuzzers; the
 #                              solvers and the flying are left out of those hooks
-#                              (.ci/sanitizers/coverage_ignorelist.txt).
+#                              (.ci/sanitizers/coverage_ignorelist.txt.in).
 #
 # Undefined behaviour aborts (-fno-sanitize-recover) so that a test meeting it fails rather than
 # printing a line nobody reads. The flags go to every target of this project through the directory
@@ -38,7 +38,8 @@ if(DECKWAKE_BUILD_FUZZERS)
   endif()
   list(APPEND deckwake_sanitizer_flags -fsanitize=fuzzer-no-link)
   # The solvers and the flying keep ASan and UBSan but not the coverage hooks (the list says why).
-  add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/.ci/sanitizers/coverage_ignorelist.txt)
+  configure_file(${PROJECT_SOURCE_DIR}/.ci/sanitizers/coverage_ignorelist.txt.in ${PROJECT_BINARY_DIR}/coverage_ignorelist.txt @ONLY)
+  add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_BINARY_DIR}/coverage_ignorelist.txt)
 endif()
 
 if(deckwake_sanitizer_flags)

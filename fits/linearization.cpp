@@ -167,6 +167,8 @@ void EulerStateOfTrim(const TrimResult& t, double* xe) {
   xe[19] = t.state[state::kGovernor];
 }
 
+namespace {
+
 // A and B of `a`'s model at the trim point (xe, u), exact through ceres::Jet.
 void JacobianAt(const Aircraft& a, const FlightCondition& c, const double* xe, const double* u, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
   using Jet = ceres::Jet<double, kLinear + 4>;
@@ -181,6 +183,8 @@ void JacobianAt(const Aircraft& a, const FlightCondition& c, const double* xe, c
     for (int j = 0; j < 4; ++j) B(i, j) = fj[i].v[kLinear + j];
   }
 }
+
+}  // namespace
 
 Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimResult& t) {
   double xe[kLinear], u[4];

@@ -100,7 +100,8 @@ TrimResult Trim(const rotorcraft::Aircraft& aircraft, const FlightCondition& con
 
 /// The trim residual as a Ceres cost function of the 13 unknowns (theta0, theta1s, theta1c, theta0T,
 /// roll, pitch, beta0, beta1c, beta1s, lambda0, lambda_s, lambda_c, governor torque), for checking
-/// its automatic Jacobian against finite differences. The references must outlive it.
+/// its automatic Jacobian against finite differences. The references must outlive it. It is the
+/// residual of `aircraft` as given; Trim minimises that of its low-frequency limit (trim.cpp).
 std::unique_ptr<ceres::CostFunction> MakeTrimCostFunction(const rotorcraft::Aircraft& aircraft,
                                                           const FlightCondition& condition);
 

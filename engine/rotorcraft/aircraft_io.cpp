@@ -314,14 +314,17 @@ Aircraft AircraftFromJson(const JsonObject& root, const std::string& path) {
                      "makes the flap frequency too high for a 0.02 s integration step");
   if (mr.hub_position_m.z >= 0) throw InputError(r.FieldWhere("hub_position_m"), FormatNumber(mr.hub_position_m.z), "z must be < 0: the hub is above the CG (z down)");
   // Inertia convention (docs/rotorcraft_model.md): the drive's inertia holds the blades' own, and
-  // the airframe (the whole aircraft less the blades' spin) keeps a positive-definite inertia.
+  // the airframe (the whole aircraft less the blades' spin about the shaft and their flap inertia
+  // about the hub's roll and pitch axes) keeps a positive-definite inertia.
   const double blades = BladePolarInertia(mr);
   if (blades > mr.polar_inertia_kgm2 * (1 + 1e-9))
     throw InputError(r.FieldWhere("rotor_polar_inertia_kgm2"), FormatNumber(mr.polar_inertia_kgm2),
                      "must hold at least the blades' polar inertia N_b (I_beta + 2 e S_beta) = " + FormatNumber(blades) + " kg m^2");
   if (!AirframeInertiaOf(a, MainRotorSpinAxis_B(mr)).IsPositiveDefinite())
-    throw InputError(m.FieldWhere("Izz_kgm2"), FormatNumber(a.Izz_kgm2),
+    throw InputError(m.where(), "Ixx " + FormatNumber(a.Ixx_kgm2) + ", Iyy " + FormatNumber(a.Iyy_kgm2) + ", Izz " + FormatNumber(a.Izz_kgm2) + " kg m^2",
                      "less the blades' polar inertia about the shaft (" + FormatNumber(blades) +
+                         " kg m^2) and their flap inertia about the hub's roll and pitch axes (" +
+                         FormatNumber(mr.flap_terms.hub_angular_acceleration ? BladeFlapInertiaAboutHubAxes(mr) : 0.0) +
                          " kg m^2) leaves no positive-definite airframe inertia: give the whole aircraft's inertia, rotor included");
 
   const JsonObject t = root.Object("tail_rotor");

@@ -93,9 +93,12 @@ void AddApparentGravityToConing(const MainRotorParameters& rp, const T& apparent
 /// [kg m^2] The blades' flap inertia about each of the hub's roll and pitch axes, N_b (I_beta + e
 /// S_beta) / 2: what reaches the hub through the flap hinges (spring and centrifugal offset moment)
 /// when the hub turns the disc; the rest of their inertia there, N_b (e S_beta + e^2 m_b) / 2, rides
-/// with the hub as a rigid mass.
+/// with the hub as a rigid mass. Without the offset's factor in the flapping's inertial terms
+/// (flap_terms.offset_in_gyroscopic_terms off, to measure it) the hub's acceleration reaches the
+/// flapping without it too, and the share that pairs with it is N_b I_beta / 2.
 inline double BladeFlapInertiaAboutHubAxes(const MainRotorParameters& r) {
-  return 0.5 * r.blade_count * r.blade_flap_inertia_kgm2 * FlapInertialOffsetFactor(r);
+  const double factor = r.flap_terms.offset_in_gyroscopic_terms ? FlapInertialOffsetFactor(r) : 1.0;
+  return 0.5 * r.blade_count * r.blade_flap_inertia_kgm2 * factor;
 }
 
 /// The hub's angular acceleration in the cyclic flapping (issue 10's minor terms), added once the

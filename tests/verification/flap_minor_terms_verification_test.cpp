@@ -6,9 +6,10 @@
 // 60 kt) and every eigenvalue of the full coupled rotor-body model (its natural frequency |lambda|),
 // in units of issue 10's 2 % (of the derivative itself, floored at 0.2 % of its row's largest term for
 // derivatives near zero; of |lambda| or 0.02 rad/s for the near-zero heading and spiral roots).
-// Measured: the blade weight and heave stays under 2 % of every derivative (its modes move by up to
-// 2.5 % on the UH-60A); the hinge offset's factor (the UH-60A alone has an offset) moves N_p by up to
-// 8 % and a coupled mode by 5 %; the Omega - r stiffness moves the yaw-rate cross-couplings L_r and
+// Measured (with the hub's angular accelerations in the model): the blade weight and heave stays
+// under 2 % of every derivative (its modes move by up to 2.2 % on the UH-60A); the hinge offset's
+// factor (the UH-60A alone has an offset; off, it leaves the hub's acceleration term and the inertia
+// share that pairs with it too) moves N_p by up to 8 % and the regressing flap mode by 11 %; the Omega - r stiffness moves the yaw-rate cross-couplings L_r and
 // M_r by 4 % (Lynx), 14 % (Bo-105) and 26 % (UH-60A), its modes under 2 %. Neglecting them would fail
 // issue 10's 2 % test, so they are in the model. The
 // bounds are those measured values, rounded up (regression guards). The weight's coning change in
@@ -95,10 +96,22 @@ TEST_P(FlapMinorTerms, EachTermsShareOfTheDerivativesAndModes) {
       *switches[term] = false;
       const fits::TrimResult tw = fits::Trim(without, c);
       ASSERT_TRUE(tw.converged) << tw.failure;
-      // The hub's angular accelerations act through the body's, zero at trim: the same trim (to the
-      // solver's round-off), and the model without them is linearised at the very same point.
+      // The hub's angular accelerations act through the body's, zero at trim: the trim (solved on
+      // the low-frequency limit) is an equilibrium of the full model too, whose accelerations there
+      // are those of the limit to the solver's residual, and the limit is linearised at that point.
       if (term == 3) {
-        for (int i = 0; i < 4; ++i) EXPECT_NEAR(tw.controls[i], t.controls[i], 1e-9) << GetParam() << " control " << i;
+        double xe[20], u[4], f_full[20], f_limit[20];
+        fits::EulerStateOfTrim(t, xe);
+        for (int i = 0; i < 4; ++i) u[i] = t.controls[i];
+        fits::EvaluateEulerStateModel(full, c, xe, u, f_full);
+        fits::EvaluateEulerStateModel(without, c, xe, u, f_limit);
+        bool term_changes_something = false;
+        for (int i = 0; i < 20; ++i) {
+          EXPECT_NEAR(f_full[i], f_limit[i], 1e-6) << GetParam() << " " << speed_kt << " kt, state " << i;
+          term_changes_something = term_changes_something || f_full[i] != f_limit[i];
+        }
+        // (Not bit for bit: the residual angular acceleration, ~1e-9 /s^2, does reach the flapping.)
+        EXPECT_TRUE(term_changes_something) << GetParam();
       }
       const fits::Linearization lw = fits::Linearize(without, c, term == 3 ? t : tw);
       const Change change = Compare(base, lw);
@@ -109,8 +122,14 @@ TEST_P(FlapMinorTerms, EachTermsShareOfTheDerivativesAndModes) {
       if (term == 3) {
         // The derivatives come from the low-frequency limit, which is the model without the term: the same.
         EXPECT_EQ(change.derivative, 0.0) << GetParam() << " " << speed_kt << " kt";
-        // It is in the model for the regressing flap mode, which it moves by far more than 2 %...
+        // It is in the model for the regressing flap mode, which it moves by far more than 2 %, and
+        // makes faster (the blades' inertia no longer counted twice)...
         EXPECT_GT(change.frequency, 5.0) << GetParam() << " " << speed_kt << " kt";
+        std::complex<double> before = lw.eigenvalues_full.front();
+        for (const std::complex<double>& m : lw.eigenvalues_full)
+          if (std::abs(m - change.worst_mode) < std::abs(before - change.worst_mode)) before = m;
+        EXPECT_GT(std::abs(change.worst_mode), 1.15 * std::abs(before)) << GetParam() << " " << speed_kt << " kt: " << before << " -> "
+                                                                          << change.worst_mode;
         // ...and it leaves the slow modes of the full model, what the pilot flies, within 2 % (the
         // UH-60A's within 4 %: its hover root at -1.31 /s moves to -1.36 /s).
         // (Each slow mode is matched with the nearest of all the other model's modes.)
@@ -124,7 +143,7 @@ TEST_P(FlapMinorTerms, EachTermsShareOfTheDerivativesAndModes) {
       const bool articulated = aircraft == "uh60a";
       const double spin_bound = aircraft == "lynx" ? 2.0 : aircraft == "bo105" ? 7.5 : 13.5;
       const double derivative_bound[3] = {1.0, articulated ? 4.0 : 1.0, spin_bound};
-      const double frequency_bound[3] = {articulated ? 1.3 : 1.0, articulated ? 2.7 : 1.0, 1.0};
+      const double frequency_bound[3] = {articulated ? 1.3 : 1.0, articulated ? 6.0 : 1.0, 1.0};
       EXPECT_LT(change.derivative, derivative_bound[term]) << GetParam() << " " << speed_kt << " kt, " << name;
       EXPECT_LT(change.frequency, frequency_bound[term]) << GetParam() << " " << speed_kt << " kt, " << name;
     }

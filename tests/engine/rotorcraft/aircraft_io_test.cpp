@@ -107,7 +107,13 @@ TEST_F(AircraftIoDefects, DriveInertiaBelowTheBlades) {
 }
 TEST_F(AircraftIoDefects, AirframeInertiaWithoutTheRotorSpin) {
   // An Izz below the blades' polar inertia cannot be the whole aircraft's (inertia convention).
-  Expect([](nlohmann::json& j) { j["mass"]["Izz_kgm2"]["value"] = 9000; }, {"/mass/Izz_kgm2", "9000", "rotor included"});
+  Expect([](nlohmann::json& j) { j["mass"]["Izz_kgm2"]["value"] = 9000; }, {"/mass", "Izz 9000", "polar inertia", "rotor included"});
+}
+TEST_F(AircraftIoDefects, AirframeInertiaWithoutTheBladesFlapInertia) {
+  // UH-60A: the blades' flap inertia about the hub's roll axis, N_b (I_beta + e S_beta) / 2 =
+  // 2 (2050.8 + 0.381 x 385.7) = 4395.5 kg m^2, leaves nothing of an Ixx of 4000.
+  Expect([](nlohmann::json& j) { j["mass"]["Ixx_kgm2"]["value"] = 4000; },
+         {"/mass", "Ixx 4000", "flap inertia about the hub's roll and pitch axes (4395.", "rotor included"});
 }
 
 }  // namespace
