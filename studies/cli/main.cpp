@@ -85,12 +85,12 @@ int Main(int argc, char** argv) {
     // value) is bad input: exit code 1, as for any other (CLI11's own codes, 100-114, are not used).
     if (e.get_exit_code() != 0) {
       const std::string unknown = UnknownOption(app, argc, argv);
-      if (!unknown.empty()) {
-        std::fprintf(stderr, "deckwake: error: %s\n", unknown.c_str());
-        return 1;
-      }
+      // An unknown option named with a suggestion, else CLI11's message, as the program's own errors are.
+      std::fprintf(stderr, "deckwake: error: %s\n", unknown.empty() ? e.what() : unknown.c_str());
+      if (unknown.empty()) std::fprintf(stderr, "Run with --help for more information.\n");
+      return 1;
     }
-    return app.exit(e) == 0 ? 0 : 1;
+    return app.exit(e);
   }
   if (version) {
     std::printf("deckwake %s (git %s, %s build, SIMD %s: %d lanes%s)\n", deckwake::kVersion, deckwake::kGitRevision, deckwake::kBuildType,

@@ -250,6 +250,28 @@ TEST(RotorcraftVerification, ShaftTiltCarriesTheYawRateIntoTheLynxRollDerivative
   EXPECT_NEAR(Lr_upright, Lr_without, 0.01);
 }
 
+TEST(RotorcraftVerification, Bo105YawDampingMissIsTheTailRotorsFinBlockage) {
+  // The Bo-105's N'r rows on Helisim's assumptions miss by 14-16 % in forward flight (60, 100 kt;
+  // recorded misses above) and by 15 % in hover. All three come from one parameter: the tail rotor's
+  // fin blockage F_T = 1 - 0.75 S_fn / (pi R_T^2) = 0.787, Helisim's formula, which the Bo-105 file
+  // applies by assumption (the Lynx's comes from a Helisim Lynx implementation). Without it (F_T = 1)
+  // the three rows agree within 5 % of Padfield's values: the lead for the misses, recorded here,
+  // not adopted (no source says Padfield's Bo-105 set has no blockage; adopting it because it fits
+  // would make the rows calibration). The hover row is on the harmonics-held basis, the others own.
+  rotorcraft::Aircraft unblocked = OnHelisimAssumptions(Shipped("bo105"));
+  ASSERT_NEAR(unblocked.tail_rotor.fin_blockage_factor, 0.787, 0.001);
+  unblocked.tail_rotor.fin_blockage_factor = 1;
+  const std::tuple<double, const char*, double> rows[] = {{0, "held:Nr", -0.3185}, {60, "Nr", -0.9847}, {100, "Nr", -1.3068}};
+  for (const auto& [speed_kt, name, published] : rows) {
+    const double without = Compute(unblocked, speed_kt).values.at(name);
+    const double with = Compute(OnHelisimAssumptions(Shipped("bo105")), speed_kt).values.at(name);
+    std::printf("bo105 %3.0f kt N'r, Helisim assumptions: fin blockage 0.787 %.4f, none %.4f, Helisim %.4f\n", speed_kt, with, without,
+                published);
+    EXPECT_NEAR(without, published, 0.05 * std::abs(published)) << speed_kt << " kt";
+    EXPECT_LT(std::abs(with), 0.87 * std::abs(published)) << speed_kt << " kt: the recorded miss is at least 13 %";
+  }
+}
+
 TEST(RotorcraftVerification, Uh60TailRotorConingPerUnitThrustAgainstGenHel) {
   // GenHel's UH-60A tail rotor cones by DELTTR = 0.001455 deg per lb of thrust (JG, as transcribed in
   // ../shared/data/aircraft_reference.md), which its delta-3 (35 deg) turns into the pitch-cone

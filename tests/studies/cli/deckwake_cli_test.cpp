@@ -208,11 +208,12 @@ TEST(DeckwakeCli, NoValueIsSilentlyReinterpreted) {
       {wake + " --f-max-hz 6", "must not exceed the Nyquist frequency"},
       {wake + " --seed -1", "--seed: value '-1' must be a whole number"},
       {wake + " --seed 18446744073709551616", "--seed: value '18446744073709551616' must be a whole number"},
-      {wake + " --terms -1", "--terms"},
+      // CLI11's own checks, in the program's error form.
+      {wake + " --terms -1", "deckwake: error: --terms: Value -1 not in range 1 to 16384"},
       {"db synth --out " + dir.Sub("db") + " --seed -1", "--seed: value '-1'"},
       {trim + " --wind-kt 20", "--wind-kt requires --db"},
       {trim + " --coupling bogus", "--coupling requires --db"},
-      {trim + " --out " + dir.Sub("s.csv"), "--out requires --sweep-kt"},
+      {trim + " --out " + dir.Sub("s.csv"), "deckwake: error: --out requires --sweep-kt"},
       // An unknown option is named first (CLI11 reported the required --wind-kt as missing).
       {"wake " + kShipped + " --wind-kts 50 --beta-deg 15 --at -3,0,-4.4 --out " + dir.Sub("w.csv"),
        "unknown option --wind-kts for 'wake' (did you mean --wind-kt?)"}};
