@@ -196,8 +196,9 @@ Linearization Linearize(const Aircraft& a, const FlightCondition& c, const TrimR
   // inertia rides with the airframe as a rigid mass (the aircraft file's whole inertia) and the hub's
   // angular accelerations leave the flapping (FlapInertialTerms::hub_angular_acceleration off). The
   // full coupled model with the term on has the same slow modes (within 2 %, 4 % on the UH-60A; the
-  // Lynx's hover roll subsidence -15.92 /s both ways), but residualising its flapping as if it had no lag drops the
-  // blades' inertial reaction and doubles L_p (docs/rotorcraft_model.md, "Inertia convention").
+  // Lynx's hover roll subsidence -15.92 /s both ways), but residualising its flapping as if it had
+  // no lag drops the blades' inertial reaction and doubles L_p (docs/rotorcraft_model.md, "Inertia
+  // convention").
   // The trim is the same point for both: the term acts through the body's angular acceleration,
   // zero at trim.
   Eigen::MatrixXd A_slow = A, B_slow = B;

@@ -324,7 +324,7 @@ Aircraft AircraftFromJson(const JsonObject& root, const std::string& path) {
     throw InputError(m.where(), "Ixx " + FormatNumber(a.Ixx_kgm2) + ", Iyy " + FormatNumber(a.Iyy_kgm2) + ", Izz " + FormatNumber(a.Izz_kgm2) + " kg m^2",
                      "less the blades' polar inertia about the shaft (" + FormatNumber(blades) +
                          " kg m^2) and their flap inertia about the hub's roll and pitch axes (" +
-                         FormatNumber(mr.flap_terms.hub_angular_acceleration ? BladeFlapInertiaAboutHubAxes(mr) : 0.0) +
+                         FormatNumber(FlapInertiaOutOfTheAirframe(mr)) +
                          " kg m^2) leaves no positive-definite airframe inertia: give the whole aircraft's inertia, rotor included");
 
   const JsonObject t = root.Object("tail_rotor");

@@ -77,6 +77,12 @@ inline double FlapInertialOffsetFactor(const MainRotorParameters& r) {
   return 1.0 + r.hinge_offset_m * r.blade_first_mass_moment_kgm / r.blade_flap_inertia_kgm2;
 }
 
+/// The factor the flapping's gyroscopic and hub-acceleration terms carry: FlapInertialOffsetFactor,
+/// or 1 with flap_terms.offset_in_gyroscopic_terms off (to measure it).
+inline double InertialTermsOffsetFactor(const MainRotorParameters& r) {
+  return r.flap_terms.offset_in_gyroscopic_terms ? FlapInertialOffsetFactor(r) : 1.0;
+}
+
 /// The coning equation's blade weight and hub heave (issue 10's minor terms), added once the
 /// airframe's accelerations are known (the model's hub loads do not depend on the flap
 /// accelerations, so there is no implicit loop): the apparent gravity along the shaft, g_z = (g -
@@ -94,11 +100,16 @@ void AddApparentGravityToConing(const MainRotorParameters& rp, const T& apparent
 /// S_beta) / 2: what reaches the hub through the flap hinges (spring and centrifugal offset moment)
 /// when the hub turns the disc; the rest of their inertia there, N_b (e S_beta + e^2 m_b) / 2, rides
 /// with the hub as a rigid mass. Without the offset's factor in the flapping's inertial terms
-/// (flap_terms.offset_in_gyroscopic_terms off, to measure it) the hub's acceleration reaches the
-/// flapping without it too, and the share that pairs with it is N_b I_beta / 2.
+/// (InertialTermsOffsetFactor) the hub's acceleration reaches the flapping without it too, and the
+/// share that pairs with it is N_b I_beta / 2.
 inline double BladeFlapInertiaAboutHubAxes(const MainRotorParameters& r) {
-  const double factor = r.flap_terms.offset_in_gyroscopic_terms ? FlapInertialOffsetFactor(r) : 1.0;
-  return 0.5 * r.blade_count * r.blade_flap_inertia_kgm2 * factor;
+  return 0.5 * r.blade_count * r.blade_flap_inertia_kgm2 * InertialTermsOffsetFactor(r);
+}
+
+/// [kg m^2] What the airframe gives up about each of the hub's roll and pitch axes: the blades' flap
+/// inertia when the flapping carries it (flap_terms.hub_angular_acceleration), else nothing.
+inline double FlapInertiaOutOfTheAirframe(const MainRotorParameters& r) {
+  return r.flap_terms.hub_angular_acceleration ? BladeFlapInertiaAboutHubAxes(r) : 0.0;
 }
 
 /// The hub's angular acceleration in the cyclic flapping (issue 10's minor terms), added once the
@@ -111,7 +122,7 @@ inline double BladeFlapInertiaAboutHubAxes(const MainRotorParameters& r) {
 template <typename T>
 void AddHubAngularAccelerationToFlapping(const MainRotorParameters& rp, const Vec3<T>& hub_acceleration_H, T (&flap_acceleration)[3]) {
   if (!rp.flap_terms.hub_angular_acceleration) return;
-  const double factor = rp.flap_terms.offset_in_gyroscopic_terms ? FlapInertialOffsetFactor(rp) : 1.0;
+  const double factor = InertialTermsOffsetFactor(rp);
   flap_acceleration[1] += T(factor) * hub_acceleration_H.y;
   flap_acceleration[2] += T(factor) * hub_acceleration_H.x;
 }
@@ -207,7 +218,7 @@ RotorOutput<T> EvaluateMainRotor(const MainRotorParameters& rp, const RotorInput
   // blade weight and hub heave are added by AddApparentGravityToConing. With r_H = 0 and e = 0 this
   // is the equation above.
   const double Ib = rp.blade_flap_inertia_kgm2;
-  const double offset_factor = rp.flap_terms.offset_in_gyroscopic_terms ? FlapInertialOffsetFactor(rp) : 1.0;
+  const double offset_factor = InertialTermsOffsetFactor(rp);
   const T omega_i = rp.flap_terms.inertial_spin_in_stiffness ? omega - in.hub_rate_H.z : omega;
   const T w2 = omega * omega, wi2 = omega_i * omega_i;
   const T stiffness = T(rp.flap_spring_Nm_per_rad / Ib) + T(FlapInertialOffsetFactor(rp)) * wi2;  // [1/s^2], rotating frame

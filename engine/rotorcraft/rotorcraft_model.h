@@ -100,8 +100,7 @@ inline AirframeInertia AirframeInertiaOf(const Aircraft& a, const Vec3d& k) {
     for (int j = 0; j < 3; ++j) out.I[i][j] = whole[i][j] - Ib * k[i] * k[j];
   // The blades' flap inertia about the hub's roll and pitch axes (the plane normal to k), when the
   // flapping carries it (FlapInertialTerms::hub_angular_acceleration).
-  if (a.main_rotor.flap_terms.hub_angular_acceleration) {
-    const double J = BladeFlapInertiaAboutHubAxes(a.main_rotor);
+  if (const double J = FlapInertiaOutOfTheAirframe(a.main_rotor); J != 0) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) out.I[i][j] -= J * ((i == j ? 1.0 : 0.0) - k[i] * k[j]);
   }
