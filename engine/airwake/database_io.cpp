@@ -471,6 +471,28 @@ nlohmann::ordered_json ConfigurationJson(const Configuration& c) {
           {"sideslip_reach_deg", c.sideslip_reach_deg}, {"mean_csv", c.mean_csv}, {"psd_csv", c.psd_csv}};
 }
 
+// The ship's own fields, shared by ship.json and a ship description file (the inverse of ParseGeometry
+// and ParseFacesAndValidity).
+nlohmann::ordered_json GeometryJson(const ShipGeometry& g) {
+  return {{"length_m", g.length_m},         {"beam_m", g.beam_m},
+          {"hangar_height_m", g.hangar_height_m}, {"hangar_width_m", g.hangar_width_m},
+          {"deck_length_m", g.deck_length_m}, {"deck_height_m", g.deck_height_m},
+          {"hangar_face_x_m", g.hangar_face_x_m}, {"reference_point", g.reference_point}};
+}
+
+void AppendFacesAndValidity(nlohmann::ordered_json& j, const ShipDatabase& db) {
+  nlohmann::ordered_json faces;
+  for (int f = 0; f < 6; ++f) {
+    if (db.faces[f].held) faces[kFaceNames[f]] = "held";
+    else faces[kFaceNames[f]] = db.faces[f].transition_m;
+  }
+  j["faces"] = faces;
+  j["validity"] = {{"mirror_symmetric", db.validity.mirror_symmetric},
+                   {"max_interpolation_gap_deg", db.validity.max_interpolation_gap_deg},
+                   {"speed_similarity", db.validity.speed_similarity}};
+  j["boundary_layer_csv"] = "boundary_layer.csv";
+}
+
 // ship.json of `db` as WriteShipDatabase writes it (format version 1, no fits).
 nlohmann::ordered_json ShipJson(const ShipDatabase& db) {
   using ordered = nlohmann::ordered_json;
@@ -481,10 +503,7 @@ nlohmann::ordered_json ShipJson(const ShipDatabase& db) {
   j["description"] = db.description;
   j["synthetic"] = db.synthetic;
   for (const auto& [key, value] : kDatabaseUnits) j["units"][key] = value;
-  j["geometry"] = {{"length_m", db.geometry.length_m},         {"beam_m", db.geometry.beam_m},
-                   {"hangar_height_m", db.geometry.hangar_height_m}, {"hangar_width_m", db.geometry.hangar_width_m},
-                   {"deck_length_m", db.geometry.deck_length_m}, {"deck_height_m", db.geometry.deck_height_m},
-                   {"hangar_face_x_m", db.geometry.hangar_face_x_m}, {"reference_point", db.geometry.reference_point}};
+  j["geometry"] = GeometryJson(db.geometry);
   const auto spec = db.data_axes.Spec();
   const Vec3d o = db.data_axes.origin_S_m();
   j["data_axes"] = {{"x", spec[0]}, {"y", spec[1]}, {"z", spec[2]}, {"origin_in_S_m", {o.x, o.y, o.z}}};
@@ -493,19 +512,22 @@ nlohmann::ordered_json ShipJson(const ShipDatabase& db) {
   j["reference_height_m"] = db.reference_height_m;
   const DataGridWalk walk = WalkInDataAxes(db);
   j["grid"] = {{"x_m", walk.axes[0]}, {"y_m", walk.axes[1]}, {"z_m", walk.axes[2]}};
-  ordered faces;
-  for (int f = 0; f < 6; ++f) {
-    if (db.faces[f].held) faces[kFaceNames[f]] = "held";
-    else faces[kFaceNames[f]] = db.faces[f].transition_m;
-  }
-  j["faces"] = faces;
-  j["validity"] = {{"mirror_symmetric", db.validity.mirror_symmetric},
-                   {"max_interpolation_gap_deg", db.validity.max_interpolation_gap_deg},
-                   {"speed_similarity", db.validity.speed_similarity}};
-  j["boundary_layer_csv"] = "boundary_layer.csv";
+  AppendFacesAndValidity(j, db);
   ordered configs = ordered::array();
   for (const Configuration& c : db.configurations) configs.push_back(ConfigurationJson(c));
   j["configurations"] = configs;
+  return j;
+}
+
+// The ship description of `db` (LoadShipDescription's fields, in ship.json's order).
+nlohmann::ordered_json ShipDescriptionJson(const ShipDatabase& db) {
+  nlohmann::ordered_json j;
+  j["format"] = kShipDescriptionFormatName;
+  j["name"] = db.name;
+  j["description"] = db.description;
+  j["geometry"] = GeometryJson(db.geometry);
+  j["reference_height_m"] = db.reference_height_m;
+  AppendFacesAndValidity(j, db);
   return j;
 }
 
@@ -575,6 +597,11 @@ void WriteShipDatabase(const ShipDatabase& db, const std::string& directory) {
     WriteFile(staging / "boundary_layer.csv", BoundaryLayerCsv(db));
     for (const Configuration& c : db.configurations) WriteConfigurationTables(staging, db, c);
   });
+}
+
+void WriteShipDescription(const ShipDatabase& db, const std::string& directory) {
+  WriteFile(fs::path(directory) / kShipDescriptionFile, ShipDescriptionJson(db).dump(2) + "\n");
+  WriteFile(fs::path(directory) / "boundary_layer.csv", BoundaryLayerCsv(db));
 }
 
 void WriteFittedDatabase(const ShipDatabase& db, const std::vector<FittedConfiguration>& fitted, const std::string& directory) {

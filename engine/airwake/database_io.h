@@ -34,6 +34,13 @@ inline constexpr const char* kShipDescriptionFormatName = "deckwake-ship-descrip
 /// grid and no configurations, and S axes as its data axes. @throws InputError as the loader does.
 ShipDatabase LoadShipDescription(const std::string& path);
 
+inline constexpr const char* kShipDescriptionFile = "ship_description.json";
+
+/// Writes the ship fields of `database` as `directory`/ship_description.json and its
+/// boundary_layer.csv, as WriteShipDatabase writes them in ship.json (LoadShipDescription reads them
+/// back). Plain writes: a caller staging a folder (io::WriteNewFolder) makes them whole or absent.
+void WriteShipDescription(const ShipDatabase& database, const std::string& directory);
+
 /// @throws InputError unless `directory` is absent or an empty directory: deckwake never writes a
 /// database over existing data. WriteShipDatabase checks it too; callers check first to fail before work.
 void RequireNewDatabaseDirectory(const std::string& directory);

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
+#include "engine/airwake/database_io.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "engine/io/new_folder.h"
 #include "studies/cfd/openfoam_text.h"
+#include "studies/synth/synthetic_frigate.h"
 
 namespace deckwake::cfd {
 namespace {
@@ -235,29 +238,24 @@ std::string ProbesFunction(const ShipShape& shape, const CaseRecord& r) {
 // The ship description the importer uses when it is given none (docs/cfd_cases.md): the shape's
 // geometry, the synthetic database's face transitions and validity rules, and the inflow's boundary
 // layer: its log-law mean and no turbulence, since the inlet is steady.
-void WriteShipDescription(const fs::path& dir, const ShipShape& shape, const CaseRecord& r, const MarineBoundaryLayer& abl) {
-  nlohmann::ordered_json d;
-  d["format"] = "deckwake-ship-description";
-  d["name"] = shape.name + " (OpenFOAM CFD)";
-  d["description"] = "Computed by deckwake cfd case / cfd run (OpenFOAM, RANS kOmegaSST then DDES kOmegaSSTDDES) from the ship shape " +
-                     shape.name + ". The inflow is the steady marine boundary layer: the tables hold the ship's own turbulence and no "
-                     "atmospheric turbulence, and boundary_layer.csv says so (zero intensities).";
-  d["geometry"] = r.details["geometry"];
-  d["geometry"]["reference_point"] = shape.DatabaseGeometry().reference_point;
-  d["reference_height_m"] = r.reference_height_m;
-  d["faces"] = {{"aft", 15.0}, {"forward", "held"}, {"port", 8.0}, {"starboard", 8.0}, {"top", 10.0}, {"bottom", "held"}};
-  d["validity"] = {{"mirror_symmetric", true}, {"max_interpolation_gap_deg", 15.0}, {"speed_similarity", false}};
-  d["boundary_layer_csv"] = "boundary_layer.csv";
-  io::WriteTextFile(dir / "ship_description.json", d.dump(2) + "\n");
-  // Integral scales are nominal (those of the synthetic database): with no turbulence they scale nothing.
-  std::string csv = "# Inflow of the CFD case: log law with Charnock roughness (z0 = " + FoamNumber(abl.z0_m) +
-                    " m), steady: no atmospheric turbulence (I = 0); length scales nominal, unused at I = 0\nh_m,f,Iu,Iv,Iw,Lu_m,Lv_m,Lw_m\n";
-  for (double h : {0.5, 1.0, 2.0, 5.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0, 40.0, 60.0, 100.0}) {
-    const double lu = 25.0 * std::pow(h / 10.0, 0.35);
-    csv += FoamNumber(h) + "," + FoamNumber(abl.speed_mps(h) / abl.speed_mps(r.reference_height_m)) + ",0,0,0," + FoamNumber(lu) + "," +
-           FoamNumber(lu / 3.0) + "," + FoamNumber(lu / 6.0) + "\n";
+airwake::ShipDatabase CaseShipDescription(const ShipShape& shape, const CaseRecord& r, const MarineBoundaryLayer& abl) {
+  airwake::ShipDatabase d;
+  d.name = shape.name + " (OpenFOAM CFD)";
+  d.description = "Computed by deckwake cfd case / cfd run (OpenFOAM, RANS kOmegaSST then DDES kOmegaSSTDDES) from the ship shape " +
+                  shape.name + ". The inflow is the steady marine boundary layer: the tables hold the ship's own turbulence and no "
+                  "atmospheric turbulence, and boundary_layer.csv says so (zero intensities).";
+  d.geometry = shape.DatabaseGeometry();
+  d.reference_height_m = r.reference_height_m;
+  synth::SetFlightDeckVolumeRules(d);
+  // The synthetic database's heights and integral scales, nominal here: with no turbulence they scale
+  // nothing. The mean profile is the inflow's log law.
+  std::vector<airwake::BoundaryLayerRow> rows = synth::SyntheticFrigateModel().boundary_layer().rows();
+  for (airwake::BoundaryLayerRow& row : rows) {
+    row.speed_ratio = abl.speed_mps(row.height_m) / abl.speed_mps(r.reference_height_m);
+    row.intensity = {0.0, 0.0, 0.0};
   }
-  io::WriteTextFile(dir / "boundary_layer.csv", csv);
+  d.boundary_layer = airwake::BoundaryLayerProfile(std::move(rows));
+  return d;
 }
 
 std::string MapFieldsDict() {
@@ -303,7 +301,7 @@ void CheckCaseSpec(const ShipShape& shape, const CaseSpec& s) {
   range("--averaging-s", s.averaging_s, 0, 1e5, true, "must be in (0, 1e5] s");
 }
 
-CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& s, const ShipBlockMesh& mesh) {
+CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& s, const ShipBlockMesh& mesh, const MarineBoundaryLayer& abl) {
   CaseRecord r;
   r.wind_kt = s.wind_kt;
   r.beta_deg = s.beta_deg;
@@ -332,7 +330,6 @@ CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& s, const ShipBlockMe
   r.restart_interval_s = std::min(averaging_s, std::max(1.0, std::floor(kRestartWriteInterval_s / r.probe_interval_s)) * r.probe_interval_s);
   r.end_time_s = RoundUpToMultiple(r.washout_s + averaging_s, r.restart_interval_s);
 
-  const MarineBoundaryLayer abl = CharnockBoundaryLayer(r.free_stream_mps, s.reference_height_m);
   nlohmann::ordered_json& j = r.details;
   j["solver"] = {{"openfoam", "v1912 (Debian's openfoam package)"},
                  {"rans", "simpleFoam, kOmegaSST, SIMPLEC, linearUpwind momentum"},
@@ -359,13 +356,6 @@ CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& s, const ShipBlockMe
                  {"k_m2ps2", abl.k_m2ps2()}};
   j["probe_grid_S"] = {{"x_S_m", shape.probe_x_S_m}, {"y_S_m", shape.probe_y_S_m}, {"height_above_deck_m", shape.probe_height_above_deck_m}};
   j["ship_shape"] = {{"file", s.shape_path}, {"name", shape.name}, {"source", shape.source}};
-  j["geometry"] = {{"length_m", shape.length_m},
-                   {"beam_m", shape.beam_m},
-                   {"hangar_height_m", shape.hangar().height_above_deck_m},
-                   {"hangar_width_m", shape.hangar().width_m},
-                   {"deck_length_m", shape.flight_deck_length_m},
-                   {"deck_height_m", shape.deck_height_m},
-                   {"hangar_face_x_m", shape.XsFromStern(shape.flight_deck_length_m)}};
   j["command"] = s.command_line;
   return r;
 }
@@ -373,9 +363,9 @@ CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& s, const ShipBlockMe
 CaseRecord WriteOpenFoamCase(const ShipShape& shape, const CaseSpec& spec, const std::string& out) {
   CheckCaseSpec(shape, spec);
   const ShipBlockMesh mesh(shape, spec.mesh);
-  const CaseRecord record = PlanCase(shape, spec, mesh);
   FieldContext c;
-  c.abl = CharnockBoundaryLayer(record.free_stream_mps, spec.reference_height_m);
+  c.abl = CharnockBoundaryLayer(units::KnotsToMps(spec.wind_kt), spec.reference_height_m);
+  const CaseRecord record = PlanCase(shape, spec, mesh, c.abl);
   c.speed_mps = record.free_stream_mps;
   c.reference_height_m = spec.reference_height_m;
   c.beta_rad = units::DegToRad(spec.beta_deg);
@@ -401,7 +391,7 @@ CaseRecord WriteOpenFoamCase(const ShipShape& shape, const CaseSpec& spec, const
       WriteInletOmega(dir, c, mesh.domain_m());
       WriteFields(dir, c);
     }
-    WriteShipDescription(staging, shape, record, c.abl);
+    airwake::WriteShipDescription(CaseShipDescription(shape, record, c.abl), staging.string());
     io::WriteTextFile(staging / kCaseRecordFile, CaseRecordJson(record).dump(2) + "\n");
   });
   return record;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <vector>
 
+#include "engine/airwake/database_io.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/io/atomic_file.h"
@@ -60,7 +61,7 @@ void DecimateCaseProbes(const std::string& case_directory, double rate_hz, const
   record.probe_interval_s = interval;
   io::WriteNewFolder(out, [&](const fs::path& staging) {
     io::WriteTextFile(staging / kCaseRecordFile, CaseRecordJson(record).dump(2) + "\n");
-    for (const char* file : {"ship_description.json", "boundary_layer.csv"}) fs::copy_file(root / file, staging / file);
+    for (const char* file : {airwake::kShipDescriptionFile, "boundary_layer.csv"}) fs::copy_file(root / file, staging / file);
     fs::create_directories(staging / "logs");
     std::ifstream log(root / "logs" / "ddes.log");
     std::string banner, line;

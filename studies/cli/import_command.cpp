@@ -169,7 +169,7 @@ void AddImportCommands(CLI::App& app, RunStep& run) {
         o.case_origin = FormatNumber(record.case_origin_in_S_m[0]) + "," + FormatNumber(record.case_origin_in_S_m[1]) + "," +
                         FormatNumber(record.case_origin_in_S_m[2]);
         if (recorded.ship->count() == 0 && o.import.from.empty())
-          o.import.ship = (std::filesystem::path(o.case_directory) / "ship_description.json").string();
+          o.import.ship = (std::filesystem::path(o.case_directory) / airwake::kShipDescriptionFile).string();
         o.import.provenance_json = CaseProvenance(record, o.case_directory);
         probes_case = (std::filesystem::path(o.case_directory) / "ddes").string();
       } else {

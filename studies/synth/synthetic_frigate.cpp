@@ -205,6 +205,19 @@ double SyntheticFrigateModel::NormalisedPsd(const SyntheticCase& c, const Vec3d&
   return atmosphere[component] / (v_mps * v_mps) + sigma * sigma * shape;
 }
 
+void SetFlightDeckVolumeRules(airwake::ShipDatabase& db) {
+  using airwake::FaceId;
+  db.faces[static_cast<int>(FaceId::kAft)] = {false, 15.0};
+  db.faces[static_cast<int>(FaceId::kForward)] = {true, 0.0};   // hangar face
+  db.faces[static_cast<int>(FaceId::kPort)] = {false, 8.0};
+  db.faces[static_cast<int>(FaceId::kStarboard)] = {false, 8.0};
+  db.faces[static_cast<int>(FaceId::kTop)] = {false, 10.0};
+  db.faces[static_cast<int>(FaceId::kBottom)] = {true, 0.0};    // flight deck
+  db.validity.mirror_symmetric = true;
+  db.validity.max_interpolation_gap_deg = 15.0;
+  db.validity.speed_similarity = false;
+}
+
 airwake::ShipDatabase SynthesizeFrigateDatabase(std::uint64_t seed) {
   const SyntheticFrigateModel model;
   airwake::ShipDatabase db;
@@ -230,15 +243,7 @@ airwake::ShipDatabase SynthesizeFrigateDatabase(std::uint64_t seed) {
   db.grid = airwake::RectilinearGrid({-20.0, -16.0, -12.5, -9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 8.5, 11.0},
                                      {-10.0, -7.0, -4.5, -2.5, 0.0, 2.5, 4.5, 7.0, 10.0},
                                      {-18.4, -15.9, -13.4, -10.9, -8.4, -6.4, -4.4, -2.4});
-  using airwake::FaceId;
-  db.faces[static_cast<int>(FaceId::kAft)] = {false, 15.0};
-  db.faces[static_cast<int>(FaceId::kForward)] = {true, 0.0};   // hangar face
-  db.faces[static_cast<int>(FaceId::kPort)] = {false, 8.0};
-  db.faces[static_cast<int>(FaceId::kStarboard)] = {false, 8.0};
-  db.faces[static_cast<int>(FaceId::kTop)] = {false, 10.0};
-  db.faces[static_cast<int>(FaceId::kBottom)] = {true, 0.0};    // flight deck
-  db.validity.mirror_symmetric = true;
-  db.validity.max_interpolation_gap_deg = 15.0;
+  SetFlightDeckVolumeRules(db);
   db.boundary_layer = model.boundary_layer();
 
   struct CaseSpec {

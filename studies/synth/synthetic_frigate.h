@@ -58,6 +58,12 @@ class SyntheticFrigateModel {
   airwake::BoundaryLayerProfile boundary_layer_;
 };
 
+/// The measured volume's rules of the frigate databases deckwake makes (this synthetic one and the CFD
+/// cases' ship descriptions, studies/cfd): the aft face open with a 15 m blend to the free stream, the
+/// sides 8 m, the top 10 m, the hangar face (forward) and the flight deck (bottom) held; mirror
+/// symmetric, sideslips up to 15 deg apart interpolated, no speed similarity.
+void SetFlightDeckVolumeRules(airwake::ShipDatabase& db);
+
 /// The whole database (fields in S, PSD tables as simulated Welch estimates), deterministic for a seed.
 airwake::ShipDatabase SynthesizeFrigateDatabase(std::uint64_t seed);
 

@@ -159,13 +159,10 @@ TEST_F(DatabaseIoTest, RoundTripKeepsMeanAndPsdAtEveryNode) {
   }
 }
 
-TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
-  const ShipDatabase db = LoadShipDatabase(dir_);
-  const ShipDatabase ref = MakeTestDatabase();
-  EXPECT_EQ(db.directory, dir_);
+// The ship's own fields, those a ship description holds too.
+void ExpectSameShipFields(const ShipDatabase& db, const ShipDatabase& ref) {
   EXPECT_EQ(db.name, ref.name);
   EXPECT_EQ(db.description, ref.description);
-  EXPECT_EQ(db.synthetic, ref.synthetic);
   EXPECT_EQ(db.geometry.length_m, ref.geometry.length_m);
   EXPECT_EQ(db.geometry.beam_m, ref.geometry.beam_m);
   EXPECT_EQ(db.geometry.hangar_height_m, ref.geometry.hangar_height_m);
@@ -174,8 +171,6 @@ TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
   EXPECT_EQ(db.geometry.deck_height_m, ref.geometry.deck_height_m);
   EXPECT_EQ(db.geometry.hangar_face_x_m, ref.geometry.hangar_face_x_m);
   EXPECT_EQ(db.geometry.reference_point, ref.geometry.reference_point);
-  EXPECT_EQ(db.model_scale, ref.model_scale);
-  EXPECT_EQ(db.frequency_scaling, ref.frequency_scaling);
   EXPECT_EQ(db.reference_height_m, ref.reference_height_m);
   for (int f = 0; f < 6; ++f) {
     EXPECT_EQ(db.faces[f].held, ref.faces[f].held) << kFaceNames[f];
@@ -183,6 +178,7 @@ TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
   }
   EXPECT_EQ(db.validity.mirror_symmetric, ref.validity.mirror_symmetric);
   EXPECT_EQ(db.validity.max_interpolation_gap_deg, ref.validity.max_interpolation_gap_deg);
+  EXPECT_EQ(db.validity.speed_similarity, ref.validity.speed_similarity);
   ASSERT_EQ(db.boundary_layer.rows().size(), ref.boundary_layer.rows().size());
   for (std::size_t r = 0; r < ref.boundary_layer.rows().size(); ++r) {
     const BoundaryLayerRow &a = db.boundary_layer.rows()[r], &b = ref.boundary_layer.rows()[r];
@@ -191,6 +187,16 @@ TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
     EXPECT_EQ(a.intensity, b.intensity);
     EXPECT_EQ(a.length_m, b.length_m);
   }
+}
+
+TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
+  const ShipDatabase db = LoadShipDatabase(dir_);
+  const ShipDatabase ref = MakeTestDatabase();
+  EXPECT_EQ(db.directory, dir_);
+  EXPECT_EQ(db.synthetic, ref.synthetic);
+  EXPECT_EQ(db.model_scale, ref.model_scale);
+  EXPECT_EQ(db.frequency_scaling, ref.frequency_scaling);
+  ExpectSameShipFields(db, ref);
   for (int c = 0; c < kTestConfigurationCount; ++c) {
     const Configuration &a = db.configurations[c], &b = ref.configurations[c];
     EXPECT_EQ(a.name, b.name);
@@ -201,6 +207,22 @@ TEST_F(DatabaseIoTest, RoundTripKeepsTheOtherFields) {
     EXPECT_EQ(a.mean_csv, b.mean_csv);
     EXPECT_EQ(a.psd_csv, b.psd_csv);
   }
+}
+
+// A ship description written from a database reads back as its ship fields, and its JSON fields and
+// boundary-layer file are those of the database's own ship.json and boundary_layer.csv.
+TEST_F(DatabaseIoTest, ShipDescriptionRoundTripsAndMatchesShipJson) {
+  const std::string dir = tmp_.Sub("description");
+  fs::create_directories(dir);
+  WriteShipDescription(MakeTestDatabase(), dir);
+  const std::string path = (fs::path(dir) / kShipDescriptionFile).string();
+  ExpectSameShipFields(LoadShipDescription(path), MakeTestDatabase());
+  const nlohmann::ordered_json d = nlohmann::ordered_json::parse(ReadFile(path));
+  const nlohmann::ordered_json ship = nlohmann::ordered_json::parse(ReadFile(File("ship.json")));
+  EXPECT_EQ(d["format"], kShipDescriptionFormatName);
+  for (const char* key : {"name", "description", "geometry", "reference_height_m", "faces", "validity", "boundary_layer_csv"})
+    EXPECT_EQ(d[key], ship[key]) << key;
+  EXPECT_EQ(ReadFile((fs::path(dir) / "boundary_layer.csv").string()), ReadFile(File("boundary_layer.csv")));
 }
 
 TEST_F(DatabaseIoTest, FilesAreInFrigateAxes) {

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <string>
 
+#include "engine/airwake/database_io.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "tests/support/temporary_directory.h"
@@ -114,6 +116,36 @@ TEST(OpenFoamCase, TheTimeStepDividesTheProbeIntervalAtCourant15AndTheProbesStar
   for (std::size_t at = control.find("            (", first); at < last; at = control.find("            (", at + 1)) ++probes;
   EXPECT_EQ(probes, 11u * 9u * 8u);
   EXPECT_NE(control.find("timeStart       " + std::to_string(static_cast<int>(r.washout_s))), std::string::npos);
+}
+
+// The ship description beside the case: the shape's geometry, the synthetic frigate's volume rules,
+// as shipped, and the inflow's mean profile with no turbulence (the inlet is steady).
+TEST(OpenFoamCase, ItsShipDescriptionHasTheShapesGeometryAndTheInflowsSteadyProfile) {
+  const Written w(0, 50);
+  const airwake::ShipDatabase d = airwake::LoadShipDescription(w.dir.Sub("case/ship_description.json"));
+  const ShipShape shape = ReadShipShape(kShape);
+  const airwake::ShipGeometry g = shape.DatabaseGeometry();
+  EXPECT_EQ(d.geometry.length_m, g.length_m);
+  EXPECT_EQ(d.geometry.hangar_height_m, g.hangar_height_m);
+  EXPECT_EQ(d.geometry.hangar_face_x_m, g.hangar_face_x_m);
+  EXPECT_EQ(d.geometry.reference_point, g.reference_point);
+  const airwake::ShipDatabase synthetic =
+      airwake::LoadShipDatabase(std::string(DECKWAKE_SOURCE_DIR) + "/studies/ships/la_fayette_synthetic");
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_EQ(d.faces[f].held, synthetic.faces[f].held) << airwake::kFaceNames[f];
+    EXPECT_EQ(d.faces[f].transition_m, synthetic.faces[f].transition_m) << airwake::kFaceNames[f];
+  }
+  EXPECT_EQ(d.validity.mirror_symmetric, synthetic.validity.mirror_symmetric);
+  EXPECT_EQ(d.validity.max_interpolation_gap_deg, synthetic.validity.max_interpolation_gap_deg);
+  EXPECT_EQ(d.validity.speed_similarity, synthetic.validity.speed_similarity);
+  const MarineBoundaryLayer abl = CharnockBoundaryLayer(units::KnotsToMps(50), 10);
+  ASSERT_FALSE(d.boundary_layer.rows().empty());
+  for (const airwake::BoundaryLayerRow& row : d.boundary_layer.rows()) {
+    EXPECT_EQ(row.intensity, (std::array<double, 3>{0.0, 0.0, 0.0})) << row.height_m;
+    // Written with 6 significant digits.
+    EXPECT_NEAR(row.speed_ratio, abl.speed_mps(row.height_m) / abl.speed_mps(10), 5e-6 * row.speed_ratio) << row.height_m;
+  }
+  EXPECT_NEAR(d.boundary_layer.SpeedRatio(10), 1.0, 5e-6);
 }
 
 TEST(OpenFoamCase, TheSameInputsWriteTheSameCaseByteForByte) {
