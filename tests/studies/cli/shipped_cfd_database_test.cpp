@@ -35,6 +35,8 @@ TEST(ShippedCfdDatabase, IsTheImportOfItsShippedProbeRecordsByteForByte) {
   EXPECT_GE(p["washout_flow_throughs"].get<double>(), 3.0);
   EXPECT_GE(p["import_record_s"].get<double>(), 60.0);
   EXPECT_EQ(p["import_sample_interval_s"], 0.125);
+  // With the standard DDES length scale (the cell width), which an earlier shipped case lacked.
+  EXPECT_NE(p["solver_ddes"].get<std::string>().find("maxDeltaxyz, deltaCoeff 2"), std::string::npos) << p["solver_ddes"];
 }
 
 }  // namespace
