@@ -17,7 +17,6 @@ namespace {
 const SyntheticCase k50b0{50, 0, 0}, k50b15{50, 15, 0}, k25b0{25, 0, 0}, k50b15p10{50, 15, 10};
 // Seed 000's measurement planes [m above the deck]; the hangar is 6.6 m high.
 const double kPlanes[] = {2.4, 4.4, 6.4, 8.4, 10.9, 13.4, 15.9, 18.4};
-const Vec3d kPointA{0.0, 0.0, 0.0};
 
 Vec3d At(double x, double y, double height) { return {x, y, -height}; }
 
