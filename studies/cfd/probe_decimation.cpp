@@ -19,7 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kBannerLines = 24;  // the DDES log's banner (its "Build" line names the solver)
+// The DDES log's set-up, up to the solver's "Starting time loop": its banner (the "Build" line names
+// the solver) and the models and coefficients as the solver read them (the LES delta among them), the
+// evidence of how the records were computed. Bounded, should a log lack that line.
+constexpr int kMaxSetUpLines = 400;
+constexpr const char* kSetUpEnd = "Starting time loop";
 
 // One probes file (studies/fit/openfoam_probes.h reads and checks it) with only the rows at
 // multiples of `interval_s`: its header as written, times to 10 digits, velocities to 7.
@@ -64,9 +68,12 @@ void DecimateCaseProbes(const std::string& case_directory, double rate_hz, const
     for (const char* file : {airwake::kShipDescriptionFile, "boundary_layer.csv"}) fs::copy_file(root / file, staging / file);
     fs::create_directories(staging / "logs");
     std::ifstream log(root / "logs" / "ddes.log");
-    std::string banner, line;
-    for (int i = 0; i < kBannerLines && std::getline(log, line); ++i) banner += line + "\n";
-    io::WriteTextFile(staging / "logs" / "ddes.log", banner);
+    std::string set_up, line;
+    for (int i = 0; i < kMaxSetUpLines && std::getline(log, line); ++i) {
+      set_up += line + "\n";
+      if (line == kSetUpEnd) break;
+    }
+    io::WriteTextFile(staging / "logs" / "ddes.log", set_up);
     for (const fs::path& folder : folders) {
       const fs::path to = staging / "ddes" / "postProcessing" / "probes" / folder.filename();
       fs::create_directories(to);

@@ -83,6 +83,11 @@ TEST(CfdCommand, ATinyCaseIsMeshedSolvedResumedAndImportedIntoADatabaseThatLoads
   const nlohmann::json half = nlohmann::json::parse(testing::ReadFile(dir.Sub("half_db") + "/ship.json"));
   EXPECT_EQ(half["configurations"][0]["provenance"]["probes_decimated_from_interval_s"], 0.125);
   EXPECT_EQ(half["configurations"][0]["provenance"]["probe_interval_s"], 0.25);
+  // The records keep the DDES log's set-up: the solver's build and the LES delta as the solver read it.
+  const std::string set_up = testing::ReadFile(dir.Sub("half") + "/logs/ddes.log");
+  EXPECT_NE(set_up.find("\nBuild  : OPENFOAM="), std::string::npos) << set_up;
+  EXPECT_NE(set_up.find("\nSelecting LES delta type maxDeltaxyz\n"), std::string::npos) << set_up;
+  EXPECT_EQ(set_up.size() - set_up.rfind("\nStarting time loop\n"), std::string("\nStarting time loop\n").size()) << set_up;
 
   // The inflow is steady, so the database's boundary layer has no turbulence: the wake's PSDs fall
   // continuously to zero across each open face's transition (no jump at the face).

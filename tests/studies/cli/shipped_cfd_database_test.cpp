@@ -35,8 +35,11 @@ TEST(ShippedCfdDatabase, IsTheImportOfItsShippedProbeRecordsByteForByte) {
   EXPECT_GE(p["washout_flow_throughs"].get<double>(), 3.0);
   EXPECT_GE(p["import_record_s"].get<double>(), 60.0);
   EXPECT_EQ(p["import_sample_interval_s"], 0.125);
-  // With the standard DDES length scale (the cell width), which an earlier shipped case lacked.
-  EXPECT_NE(p["solver_ddes"].get<std::string>().find("maxDeltaxyz, deltaCoeff 2"), std::string::npos) << p["solver_ddes"];
+  // Computed with the standard DDES length scale (the cell width), which an earlier shipped case
+  // lacked: the solver's own log of its LES delta and coefficients, kept in the records.
+  const std::string set_up = testing::ReadFile(source + "/studies/cfd_records/la_fayette_box_v50_b0/logs/ddes.log");
+  EXPECT_NE(set_up.find("Selecting LES delta type maxDeltaxyz\n"), std::string::npos);
+  EXPECT_NE(set_up.find("    maxDeltaxyzCoeffs\n    {\n        deltaCoeff      2;\n    }\n"), std::string::npos) << set_up;
 }
 
 }  // namespace
