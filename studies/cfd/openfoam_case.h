@@ -55,9 +55,9 @@ double RoundUpToMultiple(double t, double step);
 /// Checks the options against docs/valid_ranges.md. @throws InputError naming the option.
 void CheckCaseSpec(const ShipShape& shape, const CaseSpec& spec);
 
-/// The record the case will carry (also what `cfd case` prints); `inflow` is the case's boundary
+/// The record the case will carry (also what `cfd case` prints); `abl` is the case's inflow boundary
 /// layer, CharnockBoundaryLayer at V and the reference height.
-CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& spec, const ShipBlockMesh& mesh, const MarineBoundaryLayer& inflow);
+CaseRecord PlanCase(const ShipShape& shape, const CaseSpec& spec, const ShipBlockMesh& mesh, const MarineBoundaryLayer& abl);
 
 /// Writes the case as a new folder `out` (whole or not at all). @throws InputError.
 CaseRecord WriteOpenFoamCase(const ShipShape& shape, const CaseSpec& spec, const std::string& out);

@@ -126,7 +126,11 @@ TEST(OpenFoamCase, ItsShipDescriptionHasTheShapesGeometryAndTheInflowsSteadyProf
   const ShipShape shape = ReadShipShape(kShape);
   const airwake::ShipGeometry g = shape.DatabaseGeometry();
   EXPECT_EQ(d.geometry.length_m, g.length_m);
+  EXPECT_EQ(d.geometry.beam_m, g.beam_m);
   EXPECT_EQ(d.geometry.hangar_height_m, g.hangar_height_m);
+  EXPECT_EQ(d.geometry.hangar_width_m, g.hangar_width_m);
+  EXPECT_EQ(d.geometry.deck_length_m, g.deck_length_m);
+  EXPECT_EQ(d.geometry.deck_height_m, g.deck_height_m);
   EXPECT_EQ(d.geometry.hangar_face_x_m, g.hangar_face_x_m);
   EXPECT_EQ(d.geometry.reference_point, g.reference_point);
   const airwake::ShipDatabase synthetic =
