@@ -30,7 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 // Single-quoted for the shell.
 std::string Quoted(const std::string& s) {
   std::string q = "'";

@@ -4,7 +4,6 @@
 // input refused, and a message naming the field for each malformed study field.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
