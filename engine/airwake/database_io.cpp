@@ -626,7 +626,7 @@ void WriteDatabaseCopy(const ShipDatabase& db, const std::string& copy_from, std
   // Every file the source's ship.json names, copied as it is.
   std::vector<std::string> named;
   if (!copy_from.empty()) {
-    j = nlohmann::ordered_json::parse(io::ReadJsonFile((source / "ship.json").string()).dump());
+    j = io::ReadOrderedJsonFile((source / "ship.json").string());
     DECKWAKE_DEMAND(j["configurations"].size() == first_new_configuration);
     named.push_back(j["boundary_layer_csv"].get<std::string>());
     for (const auto& c : j["configurations"]) {

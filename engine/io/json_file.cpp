@@ -28,9 +28,10 @@ std::string LineColumn(const std::string& text, std::size_t byte) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-}  // namespace
-
-nlohmann::json ReadJsonFile(const std::string& path) {
+// The strict reader behind ReadJsonFile and ReadOrderedJsonFile: Json is nlohmann::json (keys
+// sorted) or nlohmann::ordered_json (keys in the file's order).
+template <class Json>
+Json ReadStrictJson(const std::string& path) {
   // The error_code form: a path the OS refuses (too long, a loop) is then the open's InputError below.
   std::error_code not_a_directory;
   if (std::filesystem::is_directory(path, not_a_directory)) throw InputError(path, "", "is a directory, not a JSON file");
@@ -59,8 +60,8 @@ nlohmann::json ReadJsonFile(const std::string& path) {
   auto element_done = [&] {
     if (!frames.empty() && frames.back().array) ++frames.back().index;
   };
-  const nlohmann::json::parser_callback_t reject_duplicates = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
+  const typename Json::parser_callback_t reject_duplicates = [&](int, typename Json::parse_event_t event, Json& parsed) {
+    using Event = typename Json::parse_event_t;
     switch (event) {
       case Event::object_start:
       case Event::array_start: {
@@ -77,7 +78,7 @@ nlohmann::json ReadJsonFile(const std::string& path) {
         break;
       case Event::key: {
         Frame& top = frames.back();
-        const std::string key = parsed.get<std::string>();
+        const std::string key = parsed.template get<std::string>();
         if (std::find(top.keys.begin(), top.keys.end(), key) != top.keys.end() && duplicate.empty())
           duplicate = top.pointer + "/" + JsonObject::EscapeKey(key);
         top.keys.push_back(key);
@@ -90,7 +91,7 @@ nlohmann::json ReadJsonFile(const std::string& path) {
     return true;
   };
   try {
-    nlohmann::json parsed = nlohmann::json::parse(text, reject_duplicates);
+    Json parsed = Json::parse(text, reject_duplicates);
     if (!duplicate.empty()) throw InputError(path + ": " + duplicate, "", "is given twice in one object; each field may be given once");
     return parsed;
   } catch (const nlohmann::json::parse_error& e) {
@@ -108,6 +109,12 @@ nlohmann::json ReadJsonFile(const std::string& path) {
                      "is beyond the range of a double: every number must be finite");
   }
 }
+
+}  // namespace
+
+nlohmann::json ReadJsonFile(const std::string& path) { return ReadStrictJson<nlohmann::json>(path); }
+
+nlohmann::ordered_json ReadOrderedJsonFile(const std::string& path) { return ReadStrictJson<nlohmann::ordered_json>(path); }
 
 void JsonObject::RequireFormat(const char* name) const {
   if (!Has("format")) throw InputError(FieldWhere("format"), "", std::string("is missing: this is not a ") + name + " file");

@@ -12,6 +12,9 @@ namespace deckwake::io {
 
 /// Parses `path`. @throws InputError with file:line:column for malformed JSON or a missing file.
 nlohmann::json ReadJsonFile(const std::string& path);
+/// The same, keeping the fields in the file's order: for a file that is rewritten with additions
+/// (a database's ship.json by `import --from`), so that what was there reads as it did.
+nlohmann::ordered_json ReadOrderedJsonFile(const std::string& path);
 
 /// A JSON object together with where it came from (a file, and the object's JSON pointer in it).
 class JsonObject {

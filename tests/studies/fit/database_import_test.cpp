@@ -18,7 +18,10 @@
 #include <cmath>
 
 #include <complex>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "engine/airwake/database_io.h"
 #include "engine/core/input_error.h"
@@ -191,6 +194,15 @@ TEST_F(DatabaseImport, TheImportedDatabaseLoadsAndFromAddsAConfigurationToACopy)
   EXPECT_EQ(copy.configurations.back().name, "v40_b0");
   EXPECT_EQ(testing::ReadFile(dir.Sub("db/ship.json")), before);
   EXPECT_EQ(testing::ReadFile(dir.Sub("copy/psd_v50_b0.csv")), testing::ReadFile(dir.Sub("db/psd_v50_b0.csv")));
+  // What was in ship.json reads as it did, fields in their order: the copy adds a configuration.
+  const auto source_json = nlohmann::ordered_json::parse(before);
+  const auto copy_json = nlohmann::ordered_json::parse(testing::ReadFile(dir.Sub("copy/ship.json")));
+  std::vector<std::string> source_keys, copy_keys;
+  for (const auto& [key, value] : source_json.items()) source_keys.push_back(key);
+  for (const auto& [key, value] : copy_json.items()) copy_keys.push_back(key);
+  EXPECT_EQ(copy_keys, source_keys);
+  for (std::size_t c = 0; c < source_json["configurations"].size(); ++c)
+    EXPECT_EQ(copy_json["configurations"][c].dump(), source_json["configurations"][c].dump()) << "configuration " << c;
   // The same name again is refused, and so is a name that is a path.
   o.name = "v50_b0";
   EXPECT_THROW(ImportProbeRecords(rt.records, o), InputError);
