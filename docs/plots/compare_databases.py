@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Compares two deckwake databases' configurations (mean tables and PSD tables) in the ship frame S,
 as docs/cfd_cases.md reports them: profiles above the deck centre (seed 000 point A), the flow along
-the centre line at the lowest plane (reverse flow and reattachment behind the hangar), turbulence
-intensities near the deck, and the PSD peak with its Strouhal numbers. Writes an SVG of the profiles.
+the centre line at the lowest plane (reverse flow and reattachment behind the hangar), the flow
+across the deck at point A (the lateral inflow; an oblique wind's side flow), turbulence
+intensities near the deck, and the PSD peak with its Strouhal numbers. Writes an SVG of the profiles
+(u, v and w above the deck centre).
 
     docs/plots/compare_databases.py DB_A CONFIG_A DB_B CONFIG_B [--svg OUT.svg]
 
@@ -76,6 +78,11 @@ def report(name, ship, c, mean, psd):
             reattach = (face - (x0 + (x - x0) * (0 - u0) / (-u[0] - u0))) / H
         previous = (x, -u[0])
     print(f"  reattachment at the lowest plane: {'%.2f H aft of the hangar face' % reattach if reattach else 'none in the grid'}")
+    across = min(zs, key=lambda z: abs(z + 4.4))  # the plane nearest 4.4 m above the deck
+    print(f"  across the deck at point A, {-across:g} m above it: y_S (+ starboard), u/V aft, v/V starboard, w/V up")
+    for y in ys:
+        u = mean[(a, y, across)]
+        print(f"    {y:6.1f}  {-u[0]:+.3f}  {u[1]:+.3f}  {-u[2]:+.3f}")
     minimum = min((-mean[p][0], p) for p in mean if p[1] == 0.0)
     print(f"  most reverse flow on the centre line: u/V = {minimum[0]:+.3f} at x_S {minimum[1][0]:g}, {-minimum[1][2]:g} m above the deck")
     near = [p for p in psd if -p[2] <= 5.0 and abs(p[1]) <= 4.5 and face - 3 * H <= p[0] <= face]
@@ -88,24 +95,24 @@ def report(name, ship, c, mean, psd):
     v = c["wind_kt"] * 1852 / 3600
     print(f"  w PSD at point A, {-low:g} m: f S(f) peaks at {peak[0]:.3g} Hz: Strouhal {peak[0] * H / v:.3f} on the hangar height, "
           f"{peak[0] * g['beam_m'] / v:.3f} on the beam")
-    return [(-z, -mean[(a, 0.0, z)][0], -mean[(a, 0.0, z)][2]) for z in zs]
+    return [(-z, -mean[(a, 0.0, z)][0], mean[(a, 0.0, z)][1], -mean[(a, 0.0, z)][2]) for z in zs]
 
 
 def svg(profiles, labels, out):
-    W, Hh, m = 560, 380, 50
+    W, Hh, m = 800, 380, 50
     colours = ["#1f6fb4", "#d1495b"]
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{Hh}" font-family="sans-serif" font-size="12">',
              f'<rect width="{W}" height="{Hh}" fill="white"/>']
-    panels = [("u/V (aft)", 1, -0.4, 1.2), ("w/V (up)", 2, -0.3, 0.3)]
-    pw = (W - 3 * m) / 2
-    zmax = max(z for p in profiles for z, _, _ in p) * 1.05
+    panels = [("u/V (aft)", 1, -0.4, 1.2), ("v/V (starboard)", 2, -0.3, 0.6), ("w/V (up)", 3, -0.3, 0.3)]
+    pw = (W - (len(panels) + 1) * m) / len(panels)
+    zmax = max(r[0] for p in profiles for r in p) * 1.05
     for k, (title, col, lo, hi) in enumerate(panels):
         x0 = m + k * (pw + m)
         X = lambda v: x0 + (v - lo) / (hi - lo) * pw
         Y = lambda z: Hh - m - z / zmax * (Hh - 2 * m)
         parts.append(f'<rect x="{x0}" y="{m}" width="{pw}" height="{Hh - 2 * m}" fill="none" stroke="#888"/>')
         parts.append(f'<line x1="{X(0)}" y1="{m}" x2="{X(0)}" y2="{Hh - m}" stroke="#ccc"/>')
-        parts.append(f'<text x="{x0 + pw / 2}" y="{m - 10}" text-anchor="middle">{title} above the deck centre</text>')
+        parts.append(f'<text x="{x0 + pw / 2}" y="{m - 8}" text-anchor="middle">{title}</text>')
         for t in [lo, 0, hi]:
             parts.append(f'<text x="{X(t)}" y="{Hh - m + 16}" text-anchor="middle">{t:g}</text>')
         for z in range(0, int(zmax) + 1, 4):
@@ -113,6 +120,7 @@ def svg(profiles, labels, out):
         for p, colour in zip(profiles, colours):
             pts = " ".join(f"{X(r[col]):.1f},{Y(r[0]):.1f}" for r in p)
             parts.append(f'<polyline points="{pts}" fill="none" stroke="{colour}" stroke-width="2"/>')
+    parts.append(f'<text x="{W / 2}" y="18" text-anchor="middle">mean wind over the deck centre (point A), in S, over the relative wind V</text>')
     parts.append(f'<text transform="translate(14 {Hh / 2}) rotate(-90)" text-anchor="middle">height above the deck [m]</text>')
     for i, (label, colour) in enumerate(zip(labels, colours)):
         parts.append(f'<text x="{m + i * (W / 2 - m / 2)}" y="{Hh - 10}" fill="{colour}">{label}</text>')
