@@ -78,7 +78,7 @@ CaseRecord ReadCaseRecord(const std::string& case_directory) {
   (void)solver.String("rans"), (void)solver.String("ddes"), (void)mesh.PositiveNumber("cells"), (void)mesh.PositiveNumber("fine_spacing_m");
   (void)time.Number("washout_flow_throughs"), (void)inflow.String("profile"), (void)root.String("command");
   if (root.Has("probes_decimated")) (void)root.Object("probes_decimated").PositiveNumber("from_probe_interval_s");
-  r.details = nlohmann::ordered_json::parse(j.dump());
+  r.details = io::ReadOrderedJsonFile(path);  // the fields in the record's order, as it is rewritten
   return r;
 }
 

@@ -224,6 +224,18 @@ TEST(ReadJsonFileDuplicates, NamesTheDuplicateByItsJsonPointer) {
   EXPECT_NE(message.find(path + ": /c/2/speed: is given twice"), std::string::npos) << message;
 }
 
+TEST(ReadOrderedJsonFile, KeepsTheFieldsInTheFilesOrderAndIsAsStrict) {
+  testing::TemporaryDirectory dir;
+  const std::string path = dir.Sub("ordered.json");
+  testing::WriteFile(path, R"({"name": "a", "wind_kt": 50, "inner": {"z": 1, "b": [2, {"y": 3, "a": 4}]}})");
+  EXPECT_EQ(ReadOrderedJsonFile(path).dump(), R"({"name":"a","wind_kt":50,"inner":{"z":1,"b":[2,{"y":3,"a":4}]}})");
+  EXPECT_EQ(ReadJsonFile(path).dump(), R"({"inner":{"b":[2,{"a":4,"y":3}],"z":1},"name":"a","wind_kt":50})");
+  testing::WriteFile(path, R"({"c": [{"name": "b", "speed": 1, "speed": 2}]})");
+  EXPECT_NE(ErrorOf([&] { ReadOrderedJsonFile(path); }).find(path + ": /c/0/speed: is given twice"), std::string::npos);
+  testing::WriteFile(path, "{\n  \"a\": 1,\n  \"b\": ],\n  \"c\": 2\n}\n");
+  EXPECT_NE(ErrorOf([&] { ReadOrderedJsonFile(path); }).find(path + ":3:8"), std::string::npos);
+}
+
 TEST(JsonFileTest, ANumberBeyondADoubleIsNamedWithItsPlace) {
   testing::TemporaryDirectory dir;
   const std::string path = dir.Sub("big.json");

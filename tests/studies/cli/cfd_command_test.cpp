@@ -83,6 +83,18 @@ TEST(CfdCommand, ATinyCaseIsMeshedSolvedResumedAndImportedIntoADatabaseThatLoads
   const nlohmann::json half = nlohmann::json::parse(testing::ReadFile(dir.Sub("half_db") + "/ship.json"));
   EXPECT_EQ(half["configurations"][0]["provenance"]["probes_decimated_from_interval_s"], 0.125);
   EXPECT_EQ(half["configurations"][0]["provenance"]["probe_interval_s"], 0.25);
+  // The rewritten case record reads as the case's did, fields in their order, the decimation added.
+  const auto keys_of = [](const nlohmann::ordered_json& j) {
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : j.items())
+      if (key != "probes_decimated") keys.push_back(key);
+    return keys;
+  };
+  const auto case_record = nlohmann::ordered_json::parse(testing::ReadFile(c + "/deckwake_case.json"));
+  const auto half_record = nlohmann::ordered_json::parse(testing::ReadFile(dir.Sub("half") + "/deckwake_case.json"));
+  EXPECT_EQ(keys_of(half_record), keys_of(case_record));
+  EXPECT_EQ(half_record["mesh"].dump(), case_record["mesh"].dump());
+  EXPECT_TRUE(half_record.contains("probes_decimated"));
   // The records keep the DDES log's set-up: the solver's build and the LES delta as the solver read it.
   const std::string set_up = testing::ReadFile(dir.Sub("half") + "/logs/ddes.log");
   EXPECT_NE(set_up.find("\nBuild  : OPENFOAM="), std::string::npos) << set_up;
