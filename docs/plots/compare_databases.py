@@ -3,7 +3,7 @@
 as docs/cfd_cases.md reports them: profiles above the deck centre (seed 000 point A), the flow along
 the centre line at the lowest plane (reverse flow and reattachment behind the hangar), the flow
 across the deck at point A (the lateral inflow; an oblique wind's side flow), turbulence
-intensities near the deck, and the PSD peak with its Strouhal numbers. Writes an SVG of the profiles
+intensities above point A and near the deck, and the PSD peak with its Strouhal numbers. Writes an SVG of the profiles
 (u, v and w above the deck centre).
 
     docs/plots/compare_databases.py DB_A CONFIG_A DB_B CONFIG_B [--svg OUT.svg]
@@ -85,6 +85,10 @@ def report(name, ship, c, mean, psd):
         print(f"    {y:6.1f}  {-u[0]:+.3f}  {u[1]:+.3f}  {-u[2]:+.3f}")
     minimum = min((-mean[p][0], p) for p in mean if p[1] == 0.0)
     print(f"  most reverse flow on the centre line: u/V = {minimum[0]:+.3f} at x_S {minimum[1][0]:g}, {-minimum[1][2]:g} m above the deck")
+    print(f"  sigma/V at point A: height above deck, u, v, w")
+    for z in zs:
+        su, sv, sw = sigma(psd[(a, 0.0, z)])
+        print(f"    {-z:5.1f} m  {su:.3f}  {sv:.3f}  {sw:.3f}")
     near = [p for p in psd if -p[2] <= 5.0 and abs(p[1]) <= 4.5 and face - 3 * H <= p[0] <= face]
     s = [sigma(psd[p]) for p in near]
     for k, comp in enumerate("uvw"):

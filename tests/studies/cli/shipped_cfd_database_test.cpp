@@ -49,7 +49,7 @@ TEST(ShippedCfdDatabase, IsTheImportOfItsShippedProbeRecordsByteForByte) {
     // lacked: the solver's own log of its LES delta and coefficients, kept in the records.
     const std::string set_up = testing::ReadFile(records + (c == 0 ? "b0" : "b15") + "/logs/ddes.log");
     EXPECT_NE(set_up.find("Selecting LES delta type maxDeltaxyz\n"), std::string::npos) << c;
-    EXPECT_NE(set_up.find("    maxDeltaxyzCoeffs\n    {\n        deltaCoeff      2;\n    }\n"), std::string::npos) << set_up;
+    EXPECT_NE(set_up.find("    maxDeltaxyzCoeffs\n    {\n        deltaCoeff      2;\n    }\n"), std::string::npos) << c << set_up;
   }
 }
 
