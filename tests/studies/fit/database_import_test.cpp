@@ -202,7 +202,8 @@ TEST_F(DatabaseImport, TheImportedDatabaseLoadsAndFromAddsAConfigurationToACopy)
   for (const auto& [key, value] : copy_json.items()) copy_keys.push_back(key);
   EXPECT_EQ(copy_keys, source_keys);
   for (const std::string& key : source_keys) {
-    if (key != "configurations" && key != "format_version") EXPECT_EQ(copy_json[key].dump(), source_json[key].dump()) << key;
+    if (key == "configurations" || key == "format_version") continue;
+    EXPECT_EQ(copy_json[key].dump(), source_json[key].dump()) << key;
   }
   for (std::size_t c = 0; c < source_json["configurations"].size(); ++c)
     EXPECT_EQ(copy_json["configurations"][c].dump(), source_json["configurations"][c].dump()) << "configuration " << c;
