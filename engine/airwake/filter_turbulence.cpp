@@ -122,7 +122,8 @@ int FilterTurbulence::GatherTerms(const WakeState& state, const Vec3d& p_S, cons
       if (!nf.passed)
         throw InputError(table.path + ": node " + DescribeNode(db.grid, db.data_axes, cell.node[n]) + " component " + kComponentNames[i] +
                              " (S axes)",
-                         nf.failure, "its fit failed, so its filter is not used; refit the database or use --turbulence cosines");
+                         nf.failure, "its fit failed, so its filter is not used; refit the database, or use the sum of cosines "
+                         "(--turbulence cosines; a trial's or study's turbulence method \"cosines\")");
       const std::uint32_t key = config_offset_[configuration] + 2u * nf.filter + static_cast<std::uint32_t>(m);
       const double weight = configuration_weight * share * cell.weight[n] * nf.gain * nf.gain;
       // Strouhal similarity: time compressed by V / V_c, output scaled by sqrt(V V_c): variance x V^2.

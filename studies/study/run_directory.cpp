@@ -187,6 +187,16 @@ void RemoveJournals(const std::string& dir) {
   for (const std::string& path : JournalFiles(dir)) fs::remove(path);
 }
 
+void RemoveFailedRunDirectory(const std::string& dir, bool created) {
+  if (!created) return;
+  std::error_code ignored;  // best effort: the run's own error is the one reported
+  bool only_lock = true;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ignored)) only_lock = only_lock && e.path().filename() == "lock";
+  if (!only_lock) return;
+  fs::remove(fs::path(dir) / "lock", ignored);
+  fs::remove(dir, ignored);
+}
+
 RunDirectoryLock::RunDirectoryLock(const std::string& dir) {
   fs::create_directories(dir);
   const std::string path = (fs::path(dir) / "lock").string();
@@ -263,10 +273,19 @@ void Journal::Append(const TrialRow& row) {
     throw InputError(path_, "", "could not be written (" + why + "): the run stops here, the trials journalled so far are kept; "
                                 "free space, then resume it with deckwake run STUDY --out RUN --resume");
   }
+  ++appended_;
   if (++unflushed_ >= 32) {
     ::fsync(fd_);
     unflushed_ = 0;
   }
+}
+
+void Journal::Discard() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  std::error_code ignored;  // best effort: the run's own error is the one reported
+  fs::remove(path_, ignored);
 }
 
 void Journal::Flush() {

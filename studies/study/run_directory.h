@@ -38,6 +38,11 @@ struct RunInfo {
 std::vector<std::string> JournalFiles(const std::string& dir);
 /// Removes them (a fresh run; with MPI, rank 0 before the ranks open theirs).
 void RemoveJournals(const std::string& dir);
+/// What a fresh run that failed before any trial reached its journal leaves: nothing. Removes RUN's
+/// lock file and RUN itself when this run created RUN (`created`) and nothing else is in it; a
+/// directory that was there before is left as it was, with at most the lock file (which does not
+/// make it hold a run, CheckRunDirectory).
+void RemoveFailedRunDirectory(const std::string& dir, bool created);
 /// One journal record as Journal::Append writes it: the row's FNV-1a checksum (16 hex digits), a
 /// space, the row's CSV text, a newline.
 std::string JournalRecord(const std::string& row_text);
@@ -72,12 +77,17 @@ class Journal {
   /// records before stay whole, and a resume cuts a torn last one.
   void Append(const TrialRow& row);
   void Flush();
+  /// Records appended by this process (not those recovered).
+  std::size_t appended() const { return appended_; }
+  /// Closes and removes this journal's file: for a fresh run that ends on an error before any trial
+  /// reached it, so that the run leaves no partial output.
+  void Discard();
 
  private:
   const StudyContext& context_;
   std::string path_;
   int fd_ = -1;
-  std::size_t unflushed_ = 0;
+  std::size_t unflushed_ = 0, appended_ = 0;
   std::mutex mutex_;
   std::vector<TrialRow> recovered_;
 };

@@ -77,6 +77,36 @@ TEST(DeckwakeStudyCli, AnExistingRunIsNeverOverwrittenWithoutForce) {
   EXPECT_FALSE(std::filesystem::exists(kRoot + "/studies/ships/la_fayette_synthetic/run"));
 }
 
+TEST(DeckwakeStudyCli, AnInputFoundBadWhileFlyingLeavesNoPartialRun) {
+  // Filter turbulence on the shipped computed database at 50 kt from 15 deg: the hover's rotor
+  // reaches node (0, 0, -4.4), whose u fit failed (docs/cfd_cases.md, "Fits"), which only the first
+  // step of a trial finds. The run is refused naming the node, and leaves nothing behind: no run
+  // directory it created, nothing but the lock file in one that was there, so the same --out then
+  // takes a run without --force.
+  testing::TemporaryDirectory dir;
+  nlohmann::json study = nlohmann::json::parse(testing::ReadFile(kRoot + "/studies/examples/cfd_hover.json"));
+  study["ship_database"] = kRoot + "/studies/ships/la_fayette_cfd";
+  study["aircraft"] = kRoot + "/studies/aircraft/lynx.json";
+  study["turbulence"] = {{"enabled", true}, {"method", "filters"}};
+  study["sweep"]["wod_deg"] = {15};
+  study["trials_per_cell"] = 4;
+  testing::WriteFile(dir.Sub("filters.json"), study.dump(2));
+  study["turbulence"] = {{"enabled", true}, {"method", "cosines"}};
+  testing::WriteFile(dir.Sub("cosines.json"), study.dump(2));
+  ProcessResult r = RunDeckwake("run " + dir.Sub("filters.json") + " --out " + dir.Sub("run") + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("fits_v50_b15.json: node (0, 0, -4.4) component u (S axes)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("its fit failed"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.Sub("run")));
+  std::filesystem::create_directories(dir.Sub("there"));
+  r = RunDeckwake("run " + dir.Sub("filters.json") + " --out " + dir.Sub("there") + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  for (const auto& e : std::filesystem::directory_iterator(dir.Sub("there"))) EXPECT_EQ(e.path().filename(), "lock");
+  r = RunDeckwake("run " + dir.Sub("cosines.json") + " --out " + dir.Sub("there") + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.Sub("there/trials.csv")));
+}
+
 TEST(DeckwakeStudyCli, CheckNamesTheFieldOfEachDefect) {
   testing::TemporaryDirectory dir;
   nlohmann::json good = nlohmann::json::parse(testing::ReadFile(kSmoke));
