@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <thread>
 #include <cstdio>
 #include <stdexcept>
@@ -113,7 +112,6 @@ int RunStudy(const StudyOptions& o) {
   // SIGINT / SIGTERM stop it resumably (run_interruption.h).
   std::optional<study::RunDirectoryLock> lock;
   study::MpiJob::Barrier();  // every rank has checked the directory before the lock file appears in it
-  const bool created_out = !std::filesystem::exists(o.out);
   if (rank == 0) {
     lock.emplace(o.out);
     study::CheckRunDirectory(o.out, o.force, s.spec, o.resume);  // again, under the lock: another run may have ended in between
@@ -179,12 +177,12 @@ int RunStudy(const StudyOptions& o) {
     return 128 + stop.signal();
   } catch (...) {
     // An error while flying (an input found bad only where a trial goes, such as a failed fit given
-    // weight; a full disk): a fresh single-process run none of whose trials reached the journal
-    // leaves no partial output. Journalled trials are kept for a resume (a full disk); under MPI the
-    // job is aborted and the ranks' journals are left to a resume or --force.
-    if (ranks == 1 && !o.resume && journal.appended() == 0) {
+    // weight): a fresh single-process run none of whose trials reached the journal leaves no partial
+    // output. Journalled trials, and a journal that could not be written (a full disk), are kept for
+    // a resume; under MPI the job is aborted and the ranks' journals are left to a resume or --force.
+    if (ranks == 1 && !o.resume && journal.Untouched()) {
       journal.Discard();
-      study::RemoveFailedRunDirectory(o.out, created_out);
+      study::RemoveFailedRunDirectory(o.out, lock->created_directory());
     }
     throw;
   }

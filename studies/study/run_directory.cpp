@@ -189,16 +189,17 @@ void RemoveJournals(const std::string& dir) {
 
 void RemoveFailedRunDirectory(const std::string& dir, bool created) {
   if (!created) return;
-  std::error_code ignored;  // best effort: the run's own error is the one reported
+  std::error_code ec;  // best effort, never throwing: the run's own error is the one reported
   bool only_lock = true;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, ignored)) only_lock = only_lock && e.path().filename() == "lock";
-  if (!only_lock) return;
+  for (fs::directory_iterator e(dir, ec), end; !ec && e != end; e.increment(ec)) only_lock = only_lock && e->path().filename() == "lock";
+  if (ec || !only_lock) return;
+  std::error_code ignored;
   fs::remove(fs::path(dir) / "lock", ignored);
   fs::remove(dir, ignored);
 }
 
 RunDirectoryLock::RunDirectoryLock(const std::string& dir) {
-  fs::create_directories(dir);
+  created_directory_ = fs::create_directories(dir);
   const std::string path = (fs::path(dir) / "lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(path, "", "cannot be created (is the run directory writable?)");
@@ -268,6 +269,7 @@ void Journal::Append(const TrialRow& row) {
   const std::lock_guard<std::mutex> lock(mutex_);
   const ssize_t written = ::write(fd_, line.data(), line.size());
   if (written != static_cast<ssize_t>(line.size())) {
+    append_failed_ = true;
     // A short write sets no errno: the device took part of the record (a full disk).
     const std::string why = written < 0 ? std::strerror(errno) : "a short write, the disk full?";
     throw InputError(path_, "", "could not be written (" + why + "): the run stops here, the trials journalled so far are kept; "
@@ -278,6 +280,11 @@ void Journal::Append(const TrialRow& row) {
     ::fsync(fd_);
     unflushed_ = 0;
   }
+}
+
+bool Journal::Untouched() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return appended_ == 0 && !append_failed_;
 }
 
 void Journal::Discard() {

@@ -77,8 +77,9 @@ class Journal {
   /// records before stay whole, and a resume cuts a torn last one.
   void Append(const TrialRow& row);
   void Flush();
-  /// Records appended by this process (not those recovered).
-  std::size_t appended() const { return appended_; }
+  /// Whether nothing was asked of it: no record appended by this process, and no append failed (a
+  /// journal that could not be written is kept for the resume its error message proposes).
+  bool Untouched() const;
   /// Closes and removes this journal's file: for a fresh run that ends on an error before any trial
   /// reached it, so that the run leaves no partial output.
   void Discard();
@@ -88,7 +89,8 @@ class Journal {
   std::string path_;
   int fd_ = -1;
   std::size_t unflushed_ = 0, appended_ = 0;
-  std::mutex mutex_;
+  bool append_failed_ = false;
+  mutable std::mutex mutex_;
   std::vector<TrialRow> recovered_;
 };
 
@@ -109,11 +111,14 @@ class RunDirectoryLock {
   /// process holds the lock.
   explicit RunDirectoryLock(const std::string& dir);
   ~RunDirectoryLock();
+  /// Whether the lock created `dir` (it did not exist before).
+  bool created_directory() const { return created_directory_; }
   RunDirectoryLock(const RunDirectoryLock&) = delete;
   RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
 
  private:
   int fd_ = -1;
+  bool created_directory_ = false;
 };
 
 /// The trials of `info`'s shard (every trial when shard_count is 1) not yet in `journal` (optional),

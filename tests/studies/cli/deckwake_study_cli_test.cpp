@@ -80,9 +80,9 @@ TEST(DeckwakeStudyCli, AnExistingRunIsNeverOverwrittenWithoutForce) {
 TEST(DeckwakeStudyCli, AnInputFoundBadWhileFlyingLeavesNoPartialRun) {
   // Filter turbulence on the shipped computed database at 50 kt from 15 deg: the hover's rotor
   // reaches node (0, 0, -4.4), whose u fit failed (docs/cfd_cases.md, "Fits"), which only the first
-  // step of a trial finds. The run is refused naming the node, and leaves nothing behind: no run
-  // directory it created, nothing but the lock file in one that was there, so the same --out then
-  // takes a run without --force.
+  // step of a trial finds. The run is refused naming the node, and when no trial had reached the
+  // journal it leaves nothing behind: no run directory it created, nothing but the lock file in one
+  // that was there, so the same --out then takes a run without --force.
   testing::TemporaryDirectory dir;
   nlohmann::json study = nlohmann::json::parse(testing::ReadFile(kRoot + "/studies/examples/cfd_hover.json"));
   study["ship_database"] = kRoot + "/studies/ships/la_fayette_cfd";
@@ -105,6 +105,22 @@ TEST(DeckwakeStudyCli, AnInputFoundBadWhileFlyingLeavesNoPartialRun) {
   r = RunDeckwake("run " + dir.Sub("cosines.json") + " --out " + dir.Sub("there") + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.Sub("there/trials.csv")));
+  // Trials flown before the error stay in the journal: 0 deg first (its nodes fitted), on one
+  // thread, then 15 deg stops the run. A resume that meets the same error leaves the journal as it was.
+  study["turbulence"] = {{"enabled", true}, {"method", "filters"}};
+  study["sweep"]["wod_deg"] = {0, 15};
+  study["trials_per_cell"] = 16;
+  testing::WriteFile(dir.Sub("both.json"), study.dump(2));
+  r = RunDeckwake("run " + dir.Sub("both.json") + " --out " + dir.Sub("kept") + " --quiet --threads 1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("its fit failed"), std::string::npos) << r.output;
+  const std::string journal = testing::ReadFile(dir.Sub("kept/journal"));
+  const auto records = std::count(journal.begin(), journal.end(), '\n') - 1;  // less the header
+  EXPECT_GE(records, 1) << journal;
+  EXPECT_LE(records, 16) << journal;
+  r = RunDeckwake("run " + dir.Sub("both.json") + " --out " + dir.Sub("kept") + " --quiet --threads 1 --resume");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(testing::ReadFile(dir.Sub("kept/journal")), journal);
 }
 
 TEST(DeckwakeStudyCli, CheckNamesTheFieldOfEachDefect) {
