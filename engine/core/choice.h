@@ -3,6 +3,7 @@
 // message for every keyword field of every input file and command-line option.
 #include <cstddef>
 #include <initializer_list>
+#include <span>
 #include <string>
 
 #include "engine/core/input_error.h"
@@ -11,7 +12,7 @@ namespace deckwake {
 
 /// The index of `value` in `options`.
 /// @throws InputError(where, value, "must be 'a', 'b' or 'c'") when it is none of them.
-inline std::size_t ChoiceIndex(const std::string& where, const std::string& value, std::initializer_list<const char*> options) {
+inline std::size_t ChoiceIndex(const std::string& where, const std::string& value, std::span<const char* const> options) {
   std::size_t index = 0;
   for (const char* option : options) {
     if (value == option) return index;
@@ -25,6 +26,9 @@ inline std::size_t ChoiceIndex(const std::string& where, const std::string& valu
     ++index;
   }
   throw InputError(where, value, rule);
+}
+inline std::size_t ChoiceIndex(const std::string& where, const std::string& value, std::initializer_list<const char*> options) {
+  return ChoiceIndex(where, value, std::span<const char* const>(options.begin(), options.size()));
 }
 
 }  // namespace deckwake

@@ -126,6 +126,13 @@ inline GovernorGains Gains(const Aircraft& a) {
   return {2.0 * I / tau, I / (tau * tau)};
 }
 
+/// [N m] The most torque the engine gives at rotor speed omega [rad/s]: its maximum power through
+/// the transmission (the governor's demand is clamped to it).
+template <typename T>
+T EngineTorqueLimit(const Aircraft& a, const T& omega) {
+  return T(a.engine.max_power_w * a.engine.transmission_efficiency) / MaxOf(omega, 1.0);
+}
+
 template <typename T>
 void EvaluateRotorcraft(const Aircraft& a, const StateVector<T>& x, const ControlVector<T>& u, const AirAtElements<T>& air,
                         StateVector<T>& x_dot, RotorcraftOutputs<T>* outputs = nullptr) {
@@ -169,7 +176,7 @@ void EvaluateRotorcraft(const Aircraft& a, const StateVector<T>& x, const Contro
   // Engine: governor torque at the rotor shaft, limited by the available power.
   const GovernorGains gains = Gains(a);
   T engine_torque = x[kGovernor] + T(gains.proportional) * (T(mr.omega_rad_s) - omega);
-  const T torque_limit = T(a.engine.max_power_w * a.engine.transmission_efficiency) / MaxOf(omega, 1.0);
+  const T torque_limit = EngineTorqueLimit(a, omega);
   const auto saturated = LessThan(torque_limit - engine_torque, 0.0);
   engine_torque = MinOf(engine_torque, torque_limit);
   engine_torque = MaxOf(engine_torque, 0.0);  // a freewheel: the engine cannot absorb power

@@ -374,9 +374,9 @@ void WriteRunDirectory(const std::string& dir, const StudyContext& c, const std:
   m["shard"] = std::to_string(info.shard) + "/" + std::to_string(info.shard_count);
   if (!info.merged_from.empty()) m["merged_from"] = info.merged_from;
   m["trials"] = rows.size();
-  std::size_t counts[5] = {};
+  std::size_t counts[trial::kTrialStatusCount] = {};
   for (const TrialRow& r : rows) ++counts[static_cast<int>(r.status)];
-  for (int s = 0; s < 5; ++s) m["trials_by_status"][trial::kTrialStatusNames[s]] = counts[s];
+  for (int s = 0; s < trial::kTrialStatusCount; ++s) m["trials_by_status"][trial::kTrialStatusNames[s]] = counts[s];
   m["threads"] = info.threads;
   if (info.ranks > 1) m["mpi_ranks"] = info.ranks;
   m["wall_time_s"] = info.wall_s;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <map>
 #include <tuple>
@@ -70,8 +71,9 @@ std::string ReportFromRun(const std::string& dir) {
       if (std::find(plotted.begin(), plotted.end(), l.at("metric").get<std::string>()) == plotted.end()) plotted.push_back(l["metric"]);
   // per group, per plotted metric: wod_kt -> (wod_deg, p95)
   std::vector<std::vector<std::map<double, std::vector<std::pair<double, double>>>>> p95;
-  reports::Table statuses{"Trials by status", {"cell", "wod_kt", "wod_deg", "ship_speed_kt", "manoeuvre", "roll_deg", "completed",
-                                               "not_trimmed", "diverged", "left_area", "deck_contact", "verdict"}, {}};
+  reports::Table statuses{"Trials by status", {"cell", "wod_kt", "wod_deg", "ship_speed_kt", "manoeuvre", "roll_deg"}, {}};
+  statuses.header.insert(statuses.header.end(), std::begin(trial::kTrialStatusNames), std::end(trial::kTrialStatusNames));
+  statuses.header.push_back("verdict");
   for (const nlohmann::json& cell : envelope.at("cells")) {
     const Key key{cell.at("manoeuvre").get<std::string>(), cell.at("ship_speed_kt").get<double>(), cell.at("roll_amplitude_deg").get<double>(),
                   cell.at("roll_period_s").get<double>(), cell.at("ship_motion").get<std::string>()};
@@ -103,8 +105,8 @@ std::string ReportFromRun(const std::string& dir) {
     d.polars[g].cells.push_back({wod_kt, wod_deg, cell.at("verdict").get<std::string>(), hover});
     std::vector<std::string> row = {std::to_string(cell.at("cell").get<std::size_t>()), Format("%g", wod_kt), Format("%g", wod_deg),
                                     Format("%g", std::get<1>(key)), std::get<0>(key), Format("%g", std::get<2>(key))};
-    for (const char* s : {"completed", "not_trimmed", "diverged", "left_area", "deck_contact"})
-      row.push_back(std::to_string(cell.at("statuses").at(s).get<std::size_t>()));
+    // A run written before a status existed has no count for it: none of its trials ended so.
+    for (const char* s : trial::kTrialStatusNames) row.push_back(std::to_string(cell.at("statuses").value(s, std::size_t{0})));
     row.push_back(cell.at("verdict").get<std::string>());
     statuses.rows.push_back(row);
   }

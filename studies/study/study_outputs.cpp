@@ -168,7 +168,7 @@ TrialRow ParseTrialRow(const std::string& line, const std::string& where, const 
   r.draw.start_speed_offset_kt = number_of(13);
   r.draw.pilot_delay_s = number_of(14);
   r.draw.ship_motion_phase_deg = number_of(15);
-  const std::size_t status = ChoiceIndex(where + " status", cells[16], {"completed", "not_trimmed", "diverged", "left_area", "deck_contact"});
+  const std::size_t status = ChoiceIndex(where + " status", cells[16], trial::kTrialStatusNames);
   r.status = static_cast<trial::TrialStatus>(status);
   r.domain = static_cast<airwake::Domain>(ChoiceIndex(where + " domain", cells[17], {"measured", "interpolated", "extrapolated", "boundary_layer_only"}));
   r.reason = reason;
@@ -211,7 +211,7 @@ std::vector<CellEnvelope> ComputeEnvelope(const StudyContext& c, const std::vect
       DECKWAKE_DEMAND(r.id == cell * c.study.trials_per_cell + k);
       ++e.trials;
       ++e.status_counts[static_cast<int>(r.status)];
-      const bool completed = r.status == trial::TrialStatus::kCompleted;
+      const bool completed = trial::IsCompletedOutcome(r.status);
       for (std::size_t i = 0; i < names.size(); ++i)
         if (completed && r.metrics[i]) values[i].push_back(*r.metrics[i]);
       for (std::size_t j = 0; j < e.limits.size(); ++j) {
@@ -298,7 +298,7 @@ nlohmann::ordered_json EnvelopeJson(const StudyContext& c, const std::vector<Cel
     q["ship_motion"] = k.ship_motion_file >= 0 ? c.study.ship_motion_files[static_cast<std::size_t>(k.ship_motion_file)] : "roll";
     q["verdict"] = reports::kVerdictNames[static_cast<int>(e.verdict)];
     q["trials"] = e.trials;
-    for (int s = 0; s < 5; ++s) q["statuses"][trial::kTrialStatusNames[s]] = e.status_counts[s];
+    for (int s = 0; s < trial::kTrialStatusCount; ++s) q["statuses"][trial::kTrialStatusNames[s]] = e.status_counts[s];
     for (const LimitResult& l : e.limits)
       q["limits"].push_back({{"metric", l.limit.metric}, {"direction", l.limit.is_maximum ? "max" : "min"}, {"value", l.limit.value},
                              {"exceedances", l.exceedances}, {"trials", l.trials}, {"p_exceed_lower", l.probability.lower},

@@ -53,7 +53,7 @@ struct LimitResult {
 };
 struct CellEnvelope {
   std::size_t trials = 0;
-  std::size_t status_counts[5] = {};  ///< by trial::TrialStatus
+  std::size_t status_counts[trial::kTrialStatusCount] = {};  ///< by trial::TrialStatus
   std::vector<std::pair<std::string, reports::Summary>> metrics;  ///< over the completed trials that have the metric
   std::vector<LimitResult> limits;
   reports::Verdict verdict = reports::Verdict::kPass;

@@ -277,12 +277,35 @@ class TrialLane {
       flying_ = false;
       return;
     }
+    const std::optional<std::pair<TrialStatus, std::string>> out_of_control = OutOfControl(t, loads);
     x_ = x_next;
-    if (const auto end = EndOfTrial(x_, aircraft_, sampler_, wake_.database().geometry, t + dt_)) {
+    std::optional<std::pair<TrialStatus, std::string>> end = EndOfTrial(x_, aircraft_, sampler_, wake_.database().geometry, t + dt_);
+    if (!end) end = out_of_control;
+    if (end) {
       result_.status = end->first;
       result_.reason = end->second;
       flying_ = false;
     }
+  }
+
+  // The pilot out of control after step k (docs/pilot_model.md, "Outcomes"), from the step's sticks
+  // and its loads at the start: a stick resting on a stop for kSaturationTime_s (`saturated`, the
+  // axis named), or the rotor speed drooped below kPowerLimitedRotorSpeedRatio of nominal with the
+  // engine giving its maximum power (`power_limited`).
+  std::optional<std::pair<TrialStatus, std::string>> OutOfControl(double t, const RotorcraftOutputs<double>& loads) {
+    const auto at = [t] { return " at t = " + std::to_string(t) + " s"; };
+    for (int i = 0; i < kStickCount; ++i) {
+      const bool at_stop = sticks_[i] <= 0.0 || sticks_[i] >= 100.0;
+      at_stop_s_[i] = at_stop ? at_stop_s_[i] + dt_ : 0.0;
+      if (at_stop && at_stop_s_[i] >= kSaturationTime_s - 1e-9 * dt_)
+        return std::pair{TrialStatus::kSaturated, std::string("the ") + kStickNames[i] + " stick at its " + (sticks_[i] <= 0.0 ? "lower" : "upper") +
+                                                      " stop for " + std::to_string(at_stop_s_[i]) + " s" + at()};
+    }
+    const double omega = x_[state::kRotorSpeed], nominal = aircraft_.main_rotor.omega_rad_s;
+    if (omega < kPowerLimitedRotorSpeedRatio * nominal && loads.engine_torque_nm >= EngineTorqueLimit(aircraft_, omega) * (1 - 1e-12))
+      return std::pair{TrialStatus::kPowerLimited, "rotor speed " + std::to_string(100 * omega / nominal) + " % of nominal with the engine at its " +
+                                                       std::to_string(aircraft_.engine.max_power_w / 1000) + " kW limit" + at()};
+    return std::nullopt;
   }
 
   TrialResult Finish() {
@@ -326,6 +349,7 @@ class TrialLane {
   StateVector<double> x_{};
   ControlVector<double> u_{};
   std::array<double, kStickCount> sticks_{};
+  std::array<double, kStickCount> at_stop_s_{};  ///< [s] how long each stick has rested on a stop
   // The current step's, from BeginStep to EndStep.
   AirAtElements<double> air_;
   frames::Rotation<double> R_WB_;

@@ -15,9 +15,24 @@
 
 namespace deckwake::trial {
 
-/// How a trial ended.
-enum class TrialStatus { kCompleted, kNotTrimmed, kDiverged, kLeftArea, kDeckContact };
-inline constexpr const char* kTrialStatusNames[] = {"completed", "not_trimmed", "diverged", "left_area", "deck_contact"};
+/// How a trial ended (docs/trial_format.md). New statuses go at the end: the indices are those of
+/// the journal's and trials.csv's names, and the order of the counts in envelope.json.
+enum class TrialStatus { kCompleted, kNotTrimmed, kDiverged, kLeftArea, kDeckContact, kSaturated, kPowerLimited };
+inline constexpr int kTrialStatusCount = 7;
+inline constexpr const char* kTrialStatusNames[kTrialStatusCount] = {"completed",    "not_trimmed", "diverged",     "left_area",
+                                                                     "deck_contact", "saturated",   "power_limited"};
+
+/// Whether a status is a completed outcome, which enters the statistics, or a non-completed one,
+/// which counts as an exceedance of every limit of its cell (DESIGN.md, "Outcomes": the one place
+/// each status says which it is).
+constexpr bool IsCompletedOutcome(TrialStatus s) { return s == TrialStatus::kCompleted; }
+
+/// A stick resting on a stop this long ends the trial `saturated` (the pilot has run out of
+/// control on that axis; docs/pilot_model.md, "Outcomes").
+inline constexpr double kSaturationTime_s = 2.0;
+/// The rotor speed drooping below this fraction of nominal while the engine gives its maximum power
+/// ends the trial `power_limited` (docs/pilot_model.md, "Outcomes").
+inline constexpr double kPowerLimitedRotorSpeedRatio = 0.95;
 
 /// The workload bands [Hz] (Zander et al., VFS Forum 79).
 inline constexpr double kCrossoverBand_hz[2] = {0.5, 1.0};

@@ -15,6 +15,7 @@
 #include "fits/pilot_gain_synthesis.h"
 #include "studies/study/study_outputs.h"
 #include "studies/trial/flight_trial.h"
+#include "tests/support/temporary_directory.h"
 
 namespace deckwake::study {
 namespace {
@@ -146,6 +147,42 @@ TEST_F(StudyRunnerTest, EnvelopeStatisticsAndExceedancesAreRecomputedFromTheReco
     // Three trials can never pass at 5 % risk: marginal or fail.
     EXPECT_NE(e[cell].verdict, reports::Verdict::kPass);
   }
+}
+
+TEST_F(StudyRunnerTest, OutOfControlStatusesCountAsExceedancesOfEveryLimitAndReadBackFromTrialsCsv) {
+  // Three completed trials of one cell, two of them relabelled as the pilot out of control
+  // (`saturated`, `power_limited`: such a trial keeps its metrics up to its end). In trials.csv and
+  // back they keep their status; the envelope counts them by status, as exceedances of every limit
+  // whatever their metrics, and leaves their metrics out of the statistics.
+  StudySpec s = Study();
+  s.wod_kt = {30};
+  s.wod_deg = {0};
+  s.limits = {{"max_position_error_m", true, 1e6}, {"min_control_margin_pct_pedal", false, -1.0}};  // limits no flight exceeds
+  const StudyContext c = Context(s);
+  std::vector<TrialRecord> records = RunStudyTrials(c, 1);
+  ASSERT_EQ(records.size(), 3u);
+  for (const TrialRecord& r : records) ASSERT_EQ(r.status, trial::TrialStatus::kCompleted) << r.reason;
+  records[1].status = trial::TrialStatus::kSaturated;
+  records[1].reason = "the pedal stick at its lower stop for 2 s";
+  records[2].status = trial::TrialStatus::kPowerLimited;
+  records[2].reason = "rotor speed 94.9 % of nominal";
+  deckwake::testing::TemporaryDirectory dir;
+  const std::string path = dir.Sub("trials.csv");
+  deckwake::testing::WriteFile(path, TrialsCsv(c, records));
+  const std::vector<TrialRow> rows = ReadTrialsCsv(path, c);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].status, trial::TrialStatus::kSaturated);
+  EXPECT_EQ(rows[2].status, trial::TrialStatus::kPowerLimited);
+  const std::vector<CellEnvelope> e = ComputeEnvelope(c, rows);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].status_counts[static_cast<int>(trial::TrialStatus::kCompleted)], 1u);
+  EXPECT_EQ(e[0].status_counts[static_cast<int>(trial::TrialStatus::kSaturated)], 1u);
+  EXPECT_EQ(e[0].status_counts[static_cast<int>(trial::TrialStatus::kPowerLimited)], 1u);
+  for (const LimitResult& l : e[0].limits) EXPECT_EQ(l.exceedances, 2u) << l.limit.metric;
+  for (const auto& [name, summary] : e[0].metrics) EXPECT_EQ(summary.count, 1u) << name;
+  const nlohmann::ordered_json j = EnvelopeJson(c, e);
+  EXPECT_EQ(j["cells"][0]["statuses"]["saturated"].get<int>(), 1);
+  EXPECT_EQ(j["cells"][0]["statuses"]["power_limited"].get<int>(), 1);
 }
 
 TEST_F(StudyRunnerTest, AnUnknownLimitIsRefused) {

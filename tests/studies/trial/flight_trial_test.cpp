@@ -522,5 +522,64 @@ TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   EXPECT_TRUE(r.metrics.has_value());  // metrics up to the divergence
 }
 
+TEST_F(FlightTrialTest, AStickRestingOnItsStopForTwoSecondsEndsTheTrialSaturated) {
+  // Gains designed for a 0.15 s delay, flown with 0.45 s in the default wake (50 kt from 15 deg,
+  // turbulence): the pilot oscillates until a stick rests on a stop. The trial ends `saturated`, its
+  // reason naming the stick and the stop, and the recorded sticks show that stick on that stop for
+  // the last kSaturationTime_s (and not before).
+  const airwake::AirwakeModel wake(*db_);
+  const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(*aircraft_).schedule;
+  TrialOptions options;
+  options.gains = &gains;
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.wind_kt = 50;
+  s.beta_deg = 15;
+  s.manoeuvre.spot_S_m = {-60, 0, -40};  // high astern of the ship: no deck to hit first
+  s.start_S_m = s.manoeuvre.spot_S_m;
+  s.duration_s = 60;
+  s.turbulence_terms = 64;
+  s.human.delay_s = 0.45;
+  const TrialResult r = RunTrial(s, wake, *aircraft_, options);
+  ASSERT_EQ(r.status, TrialStatus::kSaturated) << kTrialStatusNames[static_cast<int>(r.status)] << ": " << r.reason;
+  int stick = -1;
+  for (int i = 0; i < rotorcraft::kStickCount; ++i)
+    if (r.reason.find(std::string("the ") + rotorcraft::kStickNames[i] + " stick") != std::string::npos) stick = i;
+  ASSERT_GE(stick, 0) << r.reason;
+  const bool lower = r.reason.find("lower stop") != std::string::npos;
+  const double stop = lower ? 0.0 : 100.0;
+  const std::size_t held = static_cast<std::size_t>(std::llround(kSaturationTime_s / s.time_step_s));
+  ASSERT_GT(r.samples.size(), held + 1);
+  for (std::size_t k = r.samples.size() - held; k < r.samples.size(); ++k) EXPECT_EQ(r.samples[k].sticks_pct[stick], stop) << k;
+  EXPECT_NE(r.samples[r.samples.size() - held - 1].sticks_pct[stick], stop);
+  EXPECT_TRUE(r.metrics.has_value());  // metrics up to the end
+  EXPECT_FALSE(IsCompletedOutcome(r.status));
+}
+
+TEST_F(FlightTrialTest, ARotorDroopAtTheEnginesPowerLimitEndsTheTrialPowerLimited) {
+  // A Lynx whose engine gives 1 % more than its free-air hover needs, asked to climb 40 m to its
+  // spot in still air (well away from the ship): the climb needs more power than the engine has, the
+  // rotor speed droops, and the trial ends `power_limited` once it is below 95 % of nominal with the
+  // engine at its limit; the last recorded rotor speed is within a step of that.
+  const airwake::AirwakeModel wake(*db_);
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.wind_kt = 0;
+  s.turbulence = false;
+  s.manoeuvre.spot_S_m = {-200, 0, -70};
+  s.start_S_m = {-200, 0, -30};
+  s.duration_s = 40;
+  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;  // with the shipped engine it climbs
+  rotorcraft::Aircraft weak = *aircraft_;
+  weak.engine.max_power_w = 1.01 * free.trim.engine_power_w;
+  const TrialResult r = RunTrial(s, wake, weak);
+  ASSERT_TRUE(r.trim.converged) << r.trim.failure;
+  ASSERT_EQ(r.status, TrialStatus::kPowerLimited) << kTrialStatusNames[static_cast<int>(r.status)] << ": " << r.reason;
+  EXPECT_NE(r.reason.find("% of nominal"), std::string::npos) << r.reason;
+  const double ratio = r.samples.back().omega / weak.main_rotor.omega_rad_s;
+  EXPECT_LT(ratio, kPowerLimitedRotorSpeedRatio);
+  EXPECT_GT(ratio, kPowerLimitedRotorSpeedRatio - 0.01);
+  EXPECT_FALSE(IsCompletedOutcome(r.status));
+}
+
 }  // namespace
 }  // namespace deckwake::trial
