@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
+#include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
 #include "fits/linearization.h"
@@ -63,7 +65,7 @@ void SolveLoop(const LinearPilotPlant& plant, const PilotDesignTargets& targets,
     unit[p.lead] = 1.0;
     beta = LoopTransfer(P, unit, targets.human, loop, w) - alpha;
     // arg(sign (alpha + T beta)) = wanted: Im(rotated) = 0 with Re(rotated) > 0.
-    const double wanted = units::DegToRad(targets.lead_phase_margin_deg) - units::kPi;
+    const double wanted = units::DegToRad(targets.lead_phase_margin_deg[k]) - units::kPi;
     const Complex turn = std::polar(1.0, -(wanted + (sign < 0 ? units::kPi : 0.0)));
     const Complex a = alpha * turn, b = beta * turn;
     const double exact = b.imag() != 0 ? -a.imag() / b.imag() : -1.0;
@@ -73,7 +75,7 @@ void SolveLoop(const LinearPilotPlant& plant, const PilotDesignTargets& targets,
       double best_miss = 1e9;
       for (int i = 0; i <= 400; ++i) {
         const double t = targets.max_lead_s * i / 400.0;
-        const double miss = std::abs(units::RadToDeg(PhaseMargin(sign * (alpha + t * beta))) - targets.lead_phase_margin_deg);
+        const double miss = std::abs(units::RadToDeg(PhaseMargin(sign * (alpha + t * beta))) - targets.lead_phase_margin_deg[k]);
         if (miss < best_miss) {
           best_miss = miss;
           lead = t;
@@ -83,6 +85,72 @@ void SolveLoop(const LinearPilotPlant& plant, const PilotDesignTargets& targets,
     g[p.lead] = lead;
   }
   g[p.gain] = sign / std::abs(alpha + lead * beta);
+}
+
+// The damping ratio of the closed-loop mode nearest `mode` once the gain or lead `index` is raised by
+// 1 %, less the mode's own: how strongly that value drives the mode.
+double DampingSensitivity(const LinearPilotPlant& plant, const PilotDesignTargets& targets, const PilotGainPoint& gains, int index,
+                          const ClosedLoopMode& mode) {
+  PilotGainPoint raised = gains;
+  raised[index] *= 1.01;
+  std::complex<double> nearest = mode.eigenvalue;
+  double distance = std::numeric_limits<double>::infinity();
+  for (const std::complex<double>& e : ClosedLoopEigenvalues(plant, raised, targets.human))
+    if (std::abs(e - mode.eigenvalue) < distance) {
+      distance = std::abs(e - mode.eigenvalue);
+      nearest = e;
+    }
+  return -nearest.real() / std::abs(nearest) - mode.damping_ratio;
+}
+
+// Designs one point on its plant: every loop at its target crossover, then McRuer's crossover
+// regression, the pilot giving up bandwidth where the aircraft asks for more than he has. In turn: a
+// lead loop short of its phase margin; a loop whose |L| = 1 at its design frequency is a rising one
+// (a resonance's flank, not a crossover); the loop with the worst margin when the closed loop is
+// unstable or a crossing keeps less than kMinPhaseMarginDeg. Each regression lowers one crossover by
+// kRegressionStep, at most kMaxRegressions times. The accepted design's least damped mode is
+// measured against the damping criterion (docs/pilot_model.md, "Damping") and the loop driving it
+// named; the criterion does not yet steer the design.
+void DesignAtPoint(const PilotDesignTargets& targets, PilotDesignPoint& point) {
+  point.crossover_rad_s = targets.crossover_rad_s;
+  point.stable = false;
+  for (point.regressions = 0; point.regressions <= kMaxRegressions; ++point.regressions) {
+    point.gains = SolveLoopGains(point.plant, targets, point.crossover_rad_s, &point.sweeps);
+    point.loops = MeasureLoops(point.plant, point.gains, targets.human);
+    const std::vector<std::complex<double>> eigenvalues = ClosedLoopEigenvalues(point.plant, point.gains, targets.human);
+    point.unstable_modes = UnstableCount(eigenvalues);
+    int regress = -1;
+    for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
+      if (kLoopParameters[k].lead < 0) continue;
+      const double margin = units::RadToDeg(std::arg(-LoopTransfer(point.plant, point.gains, targets.human, static_cast<PilotLoop>(k),
+                                                                   point.crossover_rad_s[k])));
+      if (margin < targets.lead_phase_margin_deg[k] - 1) regress = k;
+    }
+    for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
+      bool falling = false;
+      for (double w : point.loops[k].falling_rad_s) falling = falling || std::abs(w / point.crossover_rad_s[k] - 1) < 0.2;
+      if (!falling) regress = k;
+    }
+    int worst = 0;
+    for (int k = 1; k < kPilotLoopCount; ++k)
+      if (point.loops[k].worst_phase_margin_deg < point.loops[worst].worst_phase_margin_deg) worst = k;
+    const bool converged = point.sweeps <= kMaxSweeps;
+    if (regress < 0 && (point.unstable_modes > 0 || !converged || point.loops[worst].worst_phase_margin_deg < kMinPhaseMarginDeg))
+      regress = worst;
+    if (regress < 0) {
+      point.stable = true;
+      point.least_damped = LeastDampedMode(eigenvalues);
+      double hardest = 0;
+      for (int k = 0; k < kPilotLoopCount; ++k) {
+        const double sensitivity = DampingSensitivity(point.plant, targets, point.gains, kLoopParameters[k].gain, point.least_damped);
+        if (sensitivity < hardest) hardest = sensitivity, point.least_damped_loop = k;
+      }
+      return;
+    }
+    point.crossover_rad_s[regress] *= kRegressionStep;
+  }
+  point.failure = "no accepted pilot design after " + std::to_string(kMaxRegressions) + " crossover regressions (" +
+                  std::to_string(point.unstable_modes) + " unstable closed-loop modes; else a loop short of its margin or crossover)";
 }
 
 }  // namespace
@@ -121,45 +189,10 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
     }
     const Linearization lin = Linearize(aircraft, c, trim);
     point.plant = MakeLinearPilotPlant(aircraft, lin, trim, point.airspeed_mps);
-    // Design at the targets, then McRuer's crossover regression: the pilot gives up bandwidth where
-    // the aircraft asks for more lead than he has. A lead loop short of its phase margin, or else
-    // (closed loop unstable, or a crossing with less than kMinPhaseMarginDeg) the loop with the worst
-    // margin, has its crossover lowered by 10 %; then the point is designed again.
-    point.crossover_rad_s = targets.crossover_rad_s;
-    for (int attempt = 0; attempt <= kMaxRegressions; ++attempt) {
-      point.gains = SolveLoopGains(point.plant, targets, point.crossover_rad_s, &point.sweeps);
-      point.loops = MeasureLoops(point.plant, point.gains, targets.human);
-      point.unstable_modes = UnstableCount(ClosedLoopEigenvalues(point.plant, point.gains, targets.human));
-      int regress = -1;
-      for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
-        if (kLoopParameters[k].lead < 0) continue;
-        const double margin = units::RadToDeg(std::arg(-LoopTransfer(point.plant, point.gains, targets.human, static_cast<PilotLoop>(k),
-                                                                     point.crossover_rad_s[k])));
-        if (margin < targets.lead_phase_margin_deg - 1) regress = k;
-      }
-      int worst = 0;
-      for (int k = 1; k < kPilotLoopCount; ++k)
-        if (point.loops[k].worst_phase_margin_deg < point.loops[worst].worst_phase_margin_deg) worst = k;
-      // A loop whose |L| = 1 at its design frequency is a rising one (a resonance's flank) has no gain
-      // crossover there: it regresses too.
-      for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
-        bool falling = false;
-        for (double w : point.loops[k].falling_rad_s) falling = falling || std::abs(w / point.crossover_rad_s[k] - 1) < 0.2;
-        if (!falling) regress = k;
-      }
-      const bool converged = point.sweeps <= kMaxSweeps;
-      if (regress < 0 && (point.unstable_modes > 0 || !converged || point.loops[worst].worst_phase_margin_deg < kMinPhaseMarginDeg))
-        regress = worst;
-      point.stable = regress < 0;
-      if (point.stable) break;
-      point.crossover_rad_s[regress] *= 0.9;
-    }
-    if (!point.stable) {
-      point.failure = "no accepted pilot design after " + std::to_string(kMaxRegressions) + " crossover regressions (" +
-                      std::to_string(point.unstable_modes) + " unstable closed-loop modes; else a loop short of its margin or crossover)";
-      design.points.push_back(point);
-      continue;
-    }
+    DesignAtPoint(targets, point);
+    // A point that trims but has no accepted design fails the synthesis, naming the point and why.
+    if (!point.stable)
+      throw InputError(aircraft.path, "", "no pilot design at " + FormatNumber(speed_kt) + " kt: " + point.failure);
     point.gains[kTrimPitch] = trim.pitch_rad;
     point.gains[kTrimRoll] = trim.roll_rad;
     const std::array<double, rotorcraft::kStickCount> sticks =

@@ -22,9 +22,10 @@ namespace deckwake::fits {
 struct PilotDesignTargets {
   /// [rad/s] crossover per loop, PilotLoop order.
   std::array<double, kPilotLoopCount> crossover_rad_s{2.5, 2.5, 1.5, 1.5, 0.6, 0.6, 0.25, 0.25, 0.5};
-  /// [deg] phase margin of the loops with a lead (pitch and roll attitude, heading: rate lead; the
-  /// velocity loops: acceleration lead); the others' margins follow and are reported.
-  double lead_phase_margin_deg = 45;
+  /// [deg] phase margin per loop, PilotLoop order, for the loops with a lead (pitch and roll
+  /// attitude, heading: rate lead; the velocity loops: acceleration lead); the others' margins follow
+  /// from their gains and are reported (their entries unused).
+  std::array<double, kPilotLoopCount> lead_phase_margin_deg{45, 45, 0, 45, 45, 45, 0, 0, 0};
   double max_lead_s = 2.0;  ///< [s] the largest rate lead a pilot is credited with
   /// Integral zeros at this fraction of their loop's crossover (velocity, vertical speed, heading).
   double integral_ratio = 0.1;
@@ -35,8 +36,10 @@ struct PilotDesignTargets {
 };
 
 /// A design is accepted when the closed loop is stable and every crossing of every loop keeps this
-/// phase margin; otherwise the worst loop's crossover regresses by 10 %, at most kMaxRegressions times.
+/// phase margin; otherwise one loop's crossover regresses by kRegressionStep, at most kMaxRegressions
+/// times (docs/pilot_model.md, "Crossover regression").
 inline constexpr double kMinPhaseMarginDeg = 20;
+inline constexpr double kRegressionStep = 0.9;
 inline constexpr int kMaxRegressions = 20;
 inline constexpr int kMaxSweeps = 200;
 
@@ -50,6 +53,11 @@ struct PilotDesignPoint {
   PilotGainPoint gains{};
   std::array<LoopMeasurement, kPilotLoopCount> loops{};   ///< measured on the linear model of aircraft plus pilot
   int unstable_modes = 0;  ///< closed-loop eigenvalues in the right half-plane
+  /// The least damped closed-loop mode below kDampingCheckFrequencyRadS, and the loop whose gain
+  /// lowers its damping most (-1: none does).
+  ClosedLoopMode least_damped;
+  int least_damped_loop = -1;
+  int regressions = 0;     ///< crossover regressions the design took
   int sweeps = 0;
 };
 

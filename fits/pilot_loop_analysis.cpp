@@ -210,8 +210,8 @@ void DelaySections(double tau, int n, Eigen::MatrixXd& A, Eigen::VectorXd& B, Ei
 
 }  // namespace
 
-std::vector<std::complex<double>> ClosedLoopEigenvalues(const LinearPilotPlant& plant, const PilotGainPoint& g,
-                                                        const pilot::HumanOperatorParameters& human, int delay_sections) {
+Eigen::MatrixXd ClosedLoopMatrix(const LinearPilotPlant& plant, const PilotGainPoint& g, const pilot::HumanOperatorParameters& human,
+                                 int delay_sections) {
   using namespace pilot::gain;
   const double g0 = rotorcraft::kGravity_mps2;
   // The pilot's algebraic law (pilot::PilotCommand with references and feed-forward at zero):
@@ -303,15 +303,34 @@ std::vector<std::complex<double>> ClosedLoopEigenvalues(const LinearPilotPlant& 
     }
     A.topRows(n_plant) += plant.B.col(j) * stick;
   }
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, false);
-  std::vector<std::complex<double>> values(solver.eigenvalues().data(), solver.eigenvalues().data() + n);
-  return values;
+  return A;
+}
+
+std::vector<std::complex<double>> ClosedLoopEigenvalues(const LinearPilotPlant& plant, const PilotGainPoint& gains,
+                                                        const pilot::HumanOperatorParameters& human, int delay_sections) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(ClosedLoopMatrix(plant, gains, human, delay_sections), false);
+  return std::vector<std::complex<double>>(solver.eigenvalues().data(), solver.eigenvalues().data() + solver.eigenvalues().size());
 }
 
 int UnstableCount(const std::vector<std::complex<double>>& eigenvalues, double tolerance) {
   int n = 0;
   for (const std::complex<double>& e : eigenvalues) n += e.real() > tolerance ? 1 : 0;
   return n;
+}
+
+ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues, double max_frequency_rad_s) {
+  ClosedLoopMode worst;
+  bool found = false;
+  for (const std::complex<double>& e : eigenvalues) {
+    const double w = std::abs(e);
+    // An integrator whose gain is zero (a design without that integral) leaves a pole at the origin
+    // that no loop feeds back: not a mode of the loop.
+    if (w >= max_frequency_rad_s || w < kUnusedIntegratorPole_rad_s || e.imag() < 0) continue;
+    const double zeta = -e.real() / w;
+    if (!found || zeta < worst.damping_ratio) worst = {e, w, zeta};
+    found = true;
+  }
+  return worst;
 }
 
 }  // namespace deckwake::fits

@@ -82,9 +82,30 @@ std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant
 /// the pilot's six integrators, each stick's neuromuscular lag and its delay as `delay_sections`
 /// first-order Pade sections in cascade (a rational stand-in for e^{-s tau}, its phase error about
 /// (w tau)^3 / (12 n^2)). All real parts negative: the closed loop is stable.
+/// The state matrix of that closed loop (plant states, integrators, then per stick its delay sections and lag).
+Eigen::MatrixXd ClosedLoopMatrix(const LinearPilotPlant& plant, const PilotGainPoint& gains, const pilot::HumanOperatorParameters& human,
+                                 int delay_sections = 8);
 std::vector<std::complex<double>> ClosedLoopEigenvalues(const LinearPilotPlant& plant, const PilotGainPoint& gains,
                                                         const pilot::HumanOperatorParameters& human, int delay_sections = 8);
 /// How many of them have a real part above `tolerance` [1/s].
 int UnstableCount(const std::vector<std::complex<double>>& eigenvalues, double tolerance = 1e-7);
+
+/// One closed-loop mode: an eigenvalue (the upper one of a complex pair), its natural frequency and
+/// damping ratio (a stable real mode has damping 1, an unstable one below 0).
+struct ClosedLoopMode {
+  std::complex<double> eigenvalue;
+  double frequency_rad_s = 0;  ///< [rad/s] |lambda|
+  double damping_ratio = 1;    ///< [-] -Re(lambda) / |lambda|
+};
+/// The closed loop's damping criterion (docs/pilot_model.md, "Damping"): the modes of aircraft plus
+/// pilot slower than this must be damped at least kMinClosedLoopDamping. The delay's Pade sections
+/// have their own poles near 2 n / tau (107 rad/s for 8 sections and 0.15 s), far above it.
+inline constexpr double kDampingCheckFrequencyRadS = 10;
+inline constexpr double kMinClosedLoopDamping = 0.35;
+/// [rad/s] Poles this close to the origin are integrators with no gain, left out of the check.
+inline constexpr double kUnusedIntegratorPole_rad_s = 1e-6;
+/// The least damped of the modes below `max_frequency_rad_s` (a default mode of damping 1 when none is).
+ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues,
+                               double max_frequency_rad_s = kDampingCheckFrequencyRadS);
 
 }  // namespace deckwake::fits

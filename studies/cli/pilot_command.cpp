@@ -1,6 +1,7 @@
 // `deckwake pilot --aircraft FILE`: the multi-loop pilot's gain schedule for an aircraft as JSON (its
 // design targets, and per schedule airspeed the design crossovers, every gain, and each loop's
 // crossover and phase margins measured on the linear model of aircraft plus pilot; docs/pilot_model.md).
+#include <complex>
 #include <cstdio>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -36,11 +37,14 @@ int RunPilot(const PilotOptions& o) {
   j["aircraft"] = aircraft.name;
   nlohmann::ordered_json t;
   for (int k = 0; k < fits::kPilotLoopCount; ++k) t["crossover_rad_s"][fits::kPilotLoopNames[k]] = targets.crossover_rad_s[k];
-  t["lead_phase_margin_deg"] = targets.lead_phase_margin_deg;
+  for (int k = 0; k < fits::kPilotLoopCount; ++k)
+    if (targets.lead_phase_margin_deg[k] > 0) t["lead_phase_margin_deg"][fits::kPilotLoopNames[k]] = targets.lead_phase_margin_deg[k];
   t["max_lead_s"] = targets.max_lead_s;
   t["integral_ratio"] = targets.integral_ratio;
   t["attitude_integral_ratio"] = targets.attitude_integral_ratio;
   t["min_phase_margin_deg"] = fits::kMinPhaseMarginDeg;
+  t["min_closed_loop_damping"] = fits::kMinClosedLoopDamping;
+  t["damping_check_below_rad_s"] = fits::kDampingCheckFrequencyRadS;
   t["delay_s"] = targets.human.delay_s;
   t["neuromuscular_lag_s"] = targets.human.neuromuscular_lag_s;
   j["targets"] = t;
@@ -60,6 +64,17 @@ int RunPilot(const PilotOptions& o) {
         q["loops"][fits::kPilotLoopNames[k]] = l;
       }
       for (int i = 0; i < pilot::gain::kCount; ++i) q["gains"][kGainNames[i]] = p.gains[i];
+      const std::vector<std::complex<double>> eigenvalues = fits::ClosedLoopEigenvalues(p.plant, p.gains, targets.human);
+      for (const std::complex<double>& e : eigenvalues) {
+        const double w = std::abs(e);
+        if (w >= fits::kDampingCheckFrequencyRadS || w < fits::kUnusedIntegratorPole_rad_s || e.imag() < 0) continue;
+        q["closed_loop_modes"].push_back({{"frequency_rad_s", w}, {"damping_ratio", w > 0 ? -e.real() / w : 0.0}});
+      }
+      const fits::ClosedLoopMode& worst = p.least_damped;
+      q["least_damped_mode"] = {{"frequency_rad_s", worst.frequency_rad_s},
+                                {"damping_ratio", worst.damping_ratio},
+                                {"meets_criterion", worst.damping_ratio >= fits::kMinClosedLoopDamping},
+                                {"driven_by_loop", p.least_damped_loop >= 0 ? fits::kPilotLoopNames[p.least_damped_loop] : ""}};
     }
     j["schedule"].push_back(q);
   }

@@ -128,7 +128,12 @@ void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
     for (int k = 0; k < fits::kPilotLoopCount; ++k)
       d.crossover_rad_s[k] = NumberIn(c, fits::kPilotLoopNames[k], d.crossover_rad_s[k], 0, 20, true, "must lie in (0, 20] rad/s");
   }
-  d.lead_phase_margin_deg = NumberIn(p, "lead_phase_margin_deg", d.lead_phase_margin_deg, 0, 90, true, "must lie in (0, 90] deg");
+  // One margin for every lead loop, when given (the defaults differ per loop: docs/pilot_model.md).
+  if (p.Has("lead_phase_margin_deg")) {
+    const double margin = NumberIn(p, "lead_phase_margin_deg", 0, 0, 90, true, "must lie in (0, 90] deg");
+    for (double& m : d.lead_phase_margin_deg)
+      if (m > 0) m = margin;
+  }
 }
 
 std::string RelativeTo(const std::string& file, const std::string& path) {

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "engine/core/input_error.h"
 #include "engine/rotorcraft/aircraft_io.h"
 
 namespace deckwake::fits {
@@ -66,6 +68,53 @@ TEST_P(PilotGainSynthesisTest, InHoverEachLoopCrossesOnceAtItsTarget) {
   }
   if (uh60) {
     EXPECT_LT(hover.crossover_rad_s[static_cast<int>(PilotLoop::kPitchAttitude)], targets_.crossover_rad_s[0]);
+  }
+}
+
+TEST_P(PilotGainSynthesisTest, EachPointReportsItsLeastDampedModeAndTheLoopDrivingIt) {
+  // The damping criterion's measurement (docs/pilot_model.md, "Damping"): each point's least damped
+  // mode below kDampingCheckFrequencyRadS is that of its closed-loop eigenvalues, and raising the
+  // gain of the loop named as driving it lowers its damping. Prints the worst mode of the aircraft
+  // (the criterion, >= kMinClosedLoopDamping, is not yet met: the table in docs/pilot_model.md).
+  const PilotDesign d = Design();
+  const PilotDesignPoint* worst = nullptr;
+  for (const PilotDesignPoint& p : d.points) {
+    SCOPED_TRACE(std::to_string(p.airspeed_mps) + " m/s");
+    const ClosedLoopMode m = LeastDampedMode(ClosedLoopEigenvalues(p.plant, p.gains, targets_.human));
+    EXPECT_EQ(p.least_damped.eigenvalue, m.eigenvalue);
+    EXPECT_GT(p.least_damped.damping_ratio, 0.0);  // stable
+    EXPECT_LT(p.least_damped.frequency_rad_s, kDampingCheckFrequencyRadS);
+    ASSERT_GE(p.least_damped_loop, 0);
+    PilotGainPoint raised = p.gains;
+    const int gain_index[kPilotLoopCount] = {pilot::gain::kPitch, pilot::gain::kRoll, pilot::gain::kVerticalSpeed,
+                                             pilot::gain::kHeading, pilot::gain::kVelocityX, pilot::gain::kVelocityY,
+                                             pilot::gain::kPositionX, pilot::gain::kPositionY, pilot::gain::kPositionZ};
+    raised[gain_index[p.least_damped_loop]] *= 1.05;
+    double nearest_damping = 1, distance = 1e9;
+    for (const std::complex<double>& e : ClosedLoopEigenvalues(p.plant, raised, targets_.human))
+      if (std::abs(e - m.eigenvalue) < distance) distance = std::abs(e - m.eigenvalue), nearest_damping = -e.real() / std::abs(e);
+    EXPECT_LT(nearest_damping, m.damping_ratio) << kPilotLoopNames[p.least_damped_loop];
+    if (!worst || p.least_damped.damping_ratio < worst->least_damped.damping_ratio) worst = &p;
+  }
+  ASSERT_NE(worst, nullptr);
+  std::printf("%s: least damped closed-loop mode %.3f rad/s, damping %.3f, at %.1f kt, driven by the %s loop\n", GetParam(),
+              worst->least_damped.frequency_rad_s, worst->least_damped.damping_ratio, worst->airspeed_mps / 0.514444,
+              kPilotLoopNames[worst->least_damped_loop]);
+}
+
+TEST(PilotGainSynthesis, APointThatTrimsButHasNoAcceptedDesignFailsNamingThePoint) {
+  // Targets no pilot can meet (attitude crossovers of 15 rad/s with a 0.4 s delay): the synthesis
+  // fails loudly, naming the schedule point, instead of leaving the point out.
+  const rotorcraft::Aircraft a = rotorcraft::LoadAircraft(std::string(DECKWAKE_SOURCE_DIR) + "/studies/aircraft/lynx.json");
+  PilotDesignTargets t;
+  t.crossover_rad_s[0] = t.crossover_rad_s[1] = 15;
+  t.human.delay_s = 0.4;
+  t.airspeeds_kt = {0};
+  try {
+    SynthesizePilotGains(a, t);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no pilot design at 0 kt"), std::string::npos) << e.what();
   }
 }
 

@@ -135,5 +135,35 @@ TEST_F(PilotLoopAnalysisTest, DelaySectionsDoNotMoveTheRightmostModes) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 2e-3 * std::abs(b[i])) << i;
 }
 
+TEST(LeastDampedMode, PicksTheLeastDampedModeBelowTheCheckFrequency) {
+  // Modes written out: a pair at 2 rad/s damped 0.3, a pair at 0.5 rad/s damped 0.6, a real mode, an
+  // integrator without gain at the origin (left out), and a pair at 20 rad/s damped 0.05 (above the
+  // check frequency: left out, as the delay sections' poles are).
+  auto pair = [](double w, double zeta) { return Complex(-zeta * w, w * std::sqrt(1 - zeta * zeta)); };
+  const std::vector<Complex> e = {pair(2, 0.3), std::conj(pair(2, 0.3)), pair(0.5, 0.6), std::conj(pair(0.5, 0.6)),
+                                  Complex(-3, 0),  Complex(0, 0),          pair(20, 0.05), std::conj(pair(20, 0.05))};
+  const ClosedLoopMode m = LeastDampedMode(e);
+  EXPECT_NEAR(m.frequency_rad_s, 2.0, 1e-12);
+  EXPECT_NEAR(m.damping_ratio, 0.3, 1e-12);
+  EXPECT_GT(m.eigenvalue.imag(), 0.0);  // the upper one of the pair
+  // An unstable pair has a negative damping ratio and is the least damped.
+  std::vector<Complex> unstable = e;
+  unstable.push_back(Complex(0.1, 1.0));
+  EXPECT_LT(LeastDampedMode(unstable).damping_ratio, 0.0);
+  // With nothing below the check frequency: a mode of damping 1.
+  EXPECT_EQ(LeastDampedMode({pair(20, 0.05)}).damping_ratio, 1.0);
+}
+
+TEST_F(PilotLoopAnalysisTest, TheClosedLoopMatrixHasTheClosedLoopEigenvalues) {
+  const PilotDesignTargets targets;
+  const PilotGainPoint g = SolveLoopGains(*plant_, targets, targets.crossover_rad_s);
+  const Eigen::MatrixXd A = ClosedLoopMatrix(*plant_, g, targets.human);
+  ASSERT_EQ(A.rows(), plant_->A.rows() + 6 + 4 * (8 + 1));
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, false);
+  const std::vector<Complex> e = ClosedLoopEigenvalues(*plant_, g, targets.human);
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(A.rows()));
+  for (int i = 0; i < A.rows(); ++i) EXPECT_EQ(e[static_cast<std::size_t>(i)], solver.eigenvalues()[i]);
+}
+
 }  // namespace
 }  // namespace deckwake::fits

@@ -144,6 +144,15 @@ TEST(TrialSpec, ManoeuvresAndPilotsLoadWithTheirDefaults) {
   EXPECT_NEAR(a.climb_deg, -std::atan2(10.5, 150.0) * 180 / M_PI, 1e-9);
   EXPECT_DOUBLE_EQ(a.human.delay_s, 0.2);
   EXPECT_DOUBLE_EQ(a.pilot_design.human.delay_s, 0.2);  // the pilot's gains are designed for his own delay
+  // One lead_phase_margin_deg sets the margin of every loop with a lead, and of no other.
+  testing::WriteFile(dir.Sub("margin.json"), R"({"format": "deckwake-trial", "ship_database": "db", "aircraft": "a.json", "wind_kt": 0,
+    "beta_deg": 0, "coupling": "mass-point", "manoeuvre": {"type": "hover"}, "pilot": {"type": "multi-loop", "lead_phase_margin_deg": 50},
+    "duration_s": 5, "time_step_s": 0.01})");
+  const TrialSpec m = LoadTrialSpec(dir.Sub("margin.json"));
+  const fits::PilotDesignTargets defaults;
+  for (int k = 0; k < fits::kPilotLoopCount; ++k)
+    EXPECT_EQ(m.pilot_design.lead_phase_margin_deg[k], defaults.lead_phase_margin_deg[k] > 0 ? 50.0 : 0.0) << fits::kPilotLoopNames[k];
+  EXPECT_EQ(h.pilot_design.lead_phase_margin_deg, defaults.lead_phase_margin_deg);
 }
 
 TEST(TrialSpec, RejectsBadManoeuvresAndPilots) {
