@@ -318,16 +318,23 @@ int UnstableCount(const std::vector<std::complex<double>>& eigenvalues, double t
   return n;
 }
 
-ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues, double max_frequency_rad_s) {
-  ClosedLoopMode worst;
-  bool found = false;
+std::vector<ClosedLoopMode> ModesBelow(const std::vector<std::complex<double>>& eigenvalues, double max_frequency_rad_s) {
+  std::vector<ClosedLoopMode> modes;
   for (const std::complex<double>& e : eigenvalues) {
     const double w = std::abs(e);
     // An integrator whose gain is zero (a design without that integral) leaves a pole at the origin
     // that no loop feeds back: not a mode of the loop.
     if (w >= max_frequency_rad_s || w < kUnusedIntegratorPole_rad_s || e.imag() < 0) continue;
-    const double zeta = -e.real() / w;
-    if (!found || zeta < worst.damping_ratio) worst = {e, w, zeta};
+    modes.push_back({e, w, -e.real() / w});
+  }
+  return modes;
+}
+
+ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues, double max_frequency_rad_s) {
+  ClosedLoopMode worst;
+  bool found = false;
+  for (const ClosedLoopMode& m : ModesBelow(eigenvalues, max_frequency_rad_s)) {
+    if (!found || m.damping_ratio < worst.damping_ratio) worst = m;
     found = true;
   }
   return worst;

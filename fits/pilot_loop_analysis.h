@@ -104,6 +104,10 @@ inline constexpr double kDampingCheckFrequencyRadS = 10;
 inline constexpr double kMinClosedLoopDamping = 0.35;
 /// [rad/s] Poles this close to the origin are integrators with no gain, left out of the check.
 inline constexpr double kUnusedIntegratorPole_rad_s = 1e-6;
+/// The modes below `max_frequency_rad_s`, in the eigenvalues' order (poles within
+/// kUnusedIntegratorPole_rad_s of the origin left out).
+std::vector<ClosedLoopMode> ModesBelow(const std::vector<std::complex<double>>& eigenvalues,
+                                       double max_frequency_rad_s = kDampingCheckFrequencyRadS);
 /// The least damped of the modes below `max_frequency_rad_s` (a default mode of damping 1 when none is).
 ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues,
                                double max_frequency_rad_s = kDampingCheckFrequencyRadS);

@@ -1,7 +1,6 @@
 // `deckwake pilot --aircraft FILE`: the multi-loop pilot's gain schedule for an aircraft as JSON (its
 // design targets, and per schedule airspeed the design crossovers, every gain, and each loop's
 // crossover and phase margins measured on the linear model of aircraft plus pilot; docs/pilot_model.md).
-#include <complex>
 #include <cstdio>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -64,12 +63,8 @@ int RunPilot(const PilotOptions& o) {
         q["loops"][fits::kPilotLoopNames[k]] = l;
       }
       for (int i = 0; i < pilot::gain::kCount; ++i) q["gains"][kGainNames[i]] = p.gains[i];
-      const std::vector<std::complex<double>> eigenvalues = fits::ClosedLoopEigenvalues(p.plant, p.gains, targets.human);
-      for (const std::complex<double>& e : eigenvalues) {
-        const double w = std::abs(e);
-        if (w >= fits::kDampingCheckFrequencyRadS || w < fits::kUnusedIntegratorPole_rad_s || e.imag() < 0) continue;
-        q["closed_loop_modes"].push_back({{"frequency_rad_s", w}, {"damping_ratio", w > 0 ? -e.real() / w : 0.0}});
-      }
+      for (const fits::ClosedLoopMode& m : fits::ModesBelow(fits::ClosedLoopEigenvalues(p.plant, p.gains, targets.human)))
+        q["closed_loop_modes"].push_back({{"frequency_rad_s", m.frequency_rad_s}, {"damping_ratio", m.damping_ratio}});
       const fits::ClosedLoopMode& worst = p.least_damped;
       q["least_damped_mode"] = {{"frequency_rad_s", worst.frequency_rad_s},
                                 {"damping_ratio", worst.damping_ratio},

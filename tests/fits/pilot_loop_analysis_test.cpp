@@ -142,6 +142,10 @@ TEST(LeastDampedMode, PicksTheLeastDampedModeBelowTheCheckFrequency) {
   auto pair = [](double w, double zeta) { return Complex(-zeta * w, w * std::sqrt(1 - zeta * zeta)); };
   const std::vector<Complex> e = {pair(2, 0.3), std::conj(pair(2, 0.3)), pair(0.5, 0.6), std::conj(pair(0.5, 0.6)),
                                   Complex(-3, 0),  Complex(0, 0),          pair(20, 0.05), std::conj(pair(20, 0.05))};
+  const std::vector<ClosedLoopMode> modes = ModesBelow(e);  // the two upper poles and the real one
+  ASSERT_EQ(modes.size(), 3u);
+  EXPECT_NEAR(modes[2].damping_ratio, 1.0, 1e-15);
+  EXPECT_NEAR(modes[2].frequency_rad_s, 3.0, 1e-15);
   const ClosedLoopMode m = LeastDampedMode(e);
   EXPECT_NEAR(m.frequency_rad_s, 2.0, 1e-12);
   EXPECT_NEAR(m.damping_ratio, 0.3, 1e-12);
