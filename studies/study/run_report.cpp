@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <iterator>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <tuple>
 
