@@ -114,7 +114,7 @@ double DampingSensitivity(const LinearPilotPlant& plant, const PilotDesignTarget
 void DesignAtPoint(const PilotDesignTargets& targets, PilotDesignPoint& point) {
   point.crossover_rad_s = targets.crossover_rad_s;
   point.stable = false;
-  for (point.regressions = 0; point.regressions <= kMaxRegressions; ++point.regressions) {
+  for (int regression = 0; regression <= kMaxRegressions; ++regression) {
     point.gains = SolveLoopGains(point.plant, targets, point.crossover_rad_s, &point.sweeps);
     point.loops = MeasureLoops(point.plant, point.gains, targets.human);
     const std::vector<std::complex<double>> eigenvalues = ClosedLoopEigenvalues(point.plant, point.gains, targets.human);

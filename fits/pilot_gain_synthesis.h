@@ -57,7 +57,6 @@ struct PilotDesignPoint {
   /// lowers its damping most (-1: none does).
   ClosedLoopMode least_damped;
   int least_damped_loop = -1;
-  int regressions = 0;     ///< crossover regressions the design took
   int sweeps = 0;
 };
 

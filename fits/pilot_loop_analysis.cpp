@@ -1,5 +1,6 @@
 #include "fits/pilot_loop_analysis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/units.h"
@@ -331,13 +332,10 @@ std::vector<ClosedLoopMode> ModesBelow(const std::vector<std::complex<double>>& 
 }
 
 ClosedLoopMode LeastDampedMode(const std::vector<std::complex<double>>& eigenvalues, double max_frequency_rad_s) {
-  ClosedLoopMode worst;
-  bool found = false;
-  for (const ClosedLoopMode& m : ModesBelow(eigenvalues, max_frequency_rad_s)) {
-    if (!found || m.damping_ratio < worst.damping_ratio) worst = m;
-    found = true;
-  }
-  return worst;
+  const std::vector<ClosedLoopMode> modes = ModesBelow(eigenvalues, max_frequency_rad_s);
+  const auto least = std::min_element(modes.begin(), modes.end(),
+                                      [](const ClosedLoopMode& a, const ClosedLoopMode& b) { return a.damping_ratio < b.damping_ratio; });
+  return least == modes.end() ? ClosedLoopMode{} : *least;
 }
 
 }  // namespace deckwake::fits
