@@ -5,6 +5,10 @@
 #include <complex>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
+#include "engine/core/demand.h"
+#include "engine/core/fork_join_edges.h"
 #include "engine/core/format.h"
 #include "engine/core/input_error.h"
 #include "engine/core/units.h"
@@ -120,23 +124,34 @@ void DesignAtPoint(const PilotDesignTargets& targets, PilotDesignPoint& point) {
     const std::vector<std::complex<double>> eigenvalues = ClosedLoopEigenvalues(point.plant, point.gains, targets.human);
     point.unstable_modes = UnstableCount(eigenvalues);
     int regress = -1;
+    std::string why;
     for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
       if (kLoopParameters[k].lead < 0) continue;
       const double margin = units::RadToDeg(std::arg(-LoopTransfer(point.plant, point.gains, targets.human, static_cast<PilotLoop>(k),
                                                                    point.crossover_rad_s[k])));
-      if (margin < targets.lead_phase_margin_deg[k] - 1) regress = k;
+      if (margin < targets.lead_phase_margin_deg[k] - 1) {
+        regress = k;
+        why = "short of its phase margin (" + FormatNumber(margin) + " of " + FormatNumber(targets.lead_phase_margin_deg[k]) + " deg)";
+      }
     }
     for (int k = 0; k < kPilotLoopCount && regress < 0; ++k) {
       bool falling = false;
       for (double w : point.loops[k].falling_rad_s) falling = falling || std::abs(w / point.crossover_rad_s[k] - 1) < 0.2;
-      if (!falling) regress = k;
+      if (!falling) {
+        regress = k;
+        why = "no crossover within 20 % of its design";
+      }
     }
     int worst = 0;
     for (int k = 1; k < kPilotLoopCount; ++k)
       if (point.loops[k].worst_phase_margin_deg < point.loops[worst].worst_phase_margin_deg) worst = k;
     const bool converged = point.sweeps <= kMaxSweeps;
-    if (regress < 0 && (point.unstable_modes > 0 || !converged || point.loops[worst].worst_phase_margin_deg < kMinPhaseMarginDeg))
+    if (regress < 0 && (point.unstable_modes > 0 || !converged || point.loops[worst].worst_phase_margin_deg < kMinPhaseMarginDeg)) {
       regress = worst;
+      why = point.unstable_modes > 0 ? "the worst margin with " + std::to_string(point.unstable_modes) + " unstable closed-loop modes"
+            : !converged           ? "the worst margin, its gains not converged"
+                                   : "a crossing with " + FormatNumber(point.loops[worst].worst_phase_margin_deg) + " deg of margin";
+    }
     if (regress < 0) {
       point.stable = true;
       point.least_damped = LeastDampedMode(eigenvalues);
@@ -147,10 +162,11 @@ void DesignAtPoint(const PilotDesignTargets& targets, PilotDesignPoint& point) {
       }
       return;
     }
+    if (regression == kMaxRegressions)
+      point.failure = "no accepted pilot design after " + std::to_string(kMaxRegressions) + " crossover regressions (last: the " +
+                      kPilotLoopNames[regress] + " loop at " + FormatNumber(point.crossover_rad_s[regress]) + " rad/s, " + why + ")";
     point.crossover_rad_s[regress] *= kRegressionStep;
   }
-  point.failure = "no accepted pilot design after " + std::to_string(kMaxRegressions) + " crossover regressions (" +
-                  std::to_string(point.unstable_modes) + " unstable closed-loop modes; else a loop short of its margin or crossover)";
 }
 
 }  // namespace
@@ -175,36 +191,69 @@ PilotGainPoint SolveLoopGains(const LinearPilotPlant& plant, const PilotDesignTa
 }
 
 PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const PilotDesignTargets& targets) {
+  const std::vector<double>& speeds_kt = targets.airspeeds_kt;
+  DECKWAKE_DEMAND(speeds_kt.size() >= 2 && speeds_kt.front() == 0.0 && std::is_sorted(speeds_kt.begin(), speeds_kt.end()) &&
+                  targets.azimuth_count >= 1);
+  const std::size_t rays = static_cast<std::size_t>(targets.azimuth_count), per_ray = speeds_kt.size() - 1;
+  // Point 0 the hover, then ray r's speed s (s = 1 ..) at 1 + r per_ray + (s - 1).
   PilotDesign design;
-  for (double speed_kt : targets.airspeeds_kt) {
-    PilotDesignPoint point;
+  design.points.resize(1 + rays * per_ray);
+  auto design_point = [&](std::size_t n) {
+    PilotDesignPoint& point = design.points[n];
+    const double speed_kt = n == 0 ? 0.0 : speeds_kt[1 + (n - 1) % per_ray];
+    point.azimuth_deg = n == 0 ? 0.0 : 360.0 * static_cast<double>((n - 1) / per_ray) / static_cast<double>(rays);
     point.airspeed_mps = units::KnotsToMps(speed_kt);
     FlightCondition c;
-    c.forward_speed_mps = point.airspeed_mps;
+    c.forward_speed_mps = point.airspeed_mps * std::cos(units::DegToRad(point.azimuth_deg));
+    c.sideways_speed_mps = point.airspeed_mps * std::sin(units::DegToRad(point.azimuth_deg));
     const TrimResult trim = Trim(aircraft, c);
     if (!trim.converged) {
       point.failure = "not trimmed: " + trim.failure;
-      design.points.push_back(point);
-      continue;
+      return;
     }
     const Linearization lin = Linearize(aircraft, c, trim);
     point.plant = MakeLinearPilotPlant(aircraft, lin, trim, point.airspeed_mps);
     DesignAtPoint(targets, point);
-    // A point that trims but has no accepted design fails the synthesis, naming the point and why.
-    if (!point.stable)
-      throw InputError(aircraft.path, "", "no pilot design at " + FormatNumber(speed_kt) + " kt: " + point.failure);
     point.gains[kTrimPitch] = trim.pitch_rad;
     point.gains[kTrimRoll] = trim.roll_rad;
     const std::array<double, rotorcraft::kStickCount> sticks =
         rotorcraft::SticksFromBladeAngles(aircraft.controls, {trim.controls[0], trim.controls[1], trim.controls[2], trim.controls[3]});
     for (int i = 0; i < rotorcraft::kStickCount; ++i) point.gains[kTrimStickLateral + i] = sticks[i];
-    design.schedule.airspeed_mps.push_back(point.airspeed_mps);
-    for (int i = 0; i < kCount; ++i) design.schedule.values[i].push_back(point.gains[i]);
-    design.points.push_back(point);
+  };
+  const ForkJoinEdges edges;
+  tbb::parallel_for(std::size_t{0}, design.points.size(), edges.Task(design_point));
+  edges.Joined();
+
+  // The schedule, in order: a ray takes its points up to its first speed without a trim or without
+  // an accepted design and holds the last one's values beyond (each such end is reported in the
+  // point's failure); a hover without an accepted design fails the synthesis.
+  auto describe = [&](const PilotDesignPoint& p) {
+    return FormatNumber(units::MpsToKnots(p.airspeed_mps)) + " kt" +
+           (p.airspeed_mps > 0 ? " at azimuth " + FormatNumber(p.azimuth_deg) + " deg" : std::string());
+  };
+  const PilotDesignPoint& hover = design.points.front();
+  if (!hover.plant.A.size())
+    throw InputError(aircraft.path, "", "no pilot gains: the hover does not trim (" + hover.failure + ")");
+  if (!hover.stable) throw InputError(aircraft.path, "", "no pilot design at " + describe(hover) + ": " + hover.failure);
+  pilot::PilotGainSchedule& g = design.schedule;
+  for (double v : speeds_kt) g.airspeed_mps.push_back(units::KnotsToMps(v));
+  g.azimuth_count = targets.azimuth_count;
+  for (std::vector<double>& v : g.values) v.resize(rays * speeds_kt.size());
+  for (std::size_t r = 0; r < rays; ++r) {
+    const PilotDesignPoint* held = &hover;
+    bool designed = true;
+    for (std::size_t s = 0; s < speeds_kt.size(); ++s) {
+      PilotDesignPoint* p = s == 0 ? &design.points.front() : &design.points[1 + r * per_ray + (s - 1)];
+      designed = designed && p->stable;
+      if (designed) {
+        p->in_schedule = true;
+        held = p;
+      } else if (p->failure.empty()) {
+        p->failure = "beyond the ray's end at " + describe(*held);
+      }
+      for (int i = 0; i < kCount; ++i) g.values[i][r * speeds_kt.size() + s] = held->gains[i];
+    }
   }
-  if (design.schedule.airspeed_mps.empty())
-    throw InputError(aircraft.path, "", "no pilot gains: no schedule airspeed has a trim and a stable design (" +
-                                            design.points.front().failure + ")");
   return design;
 }
 

@@ -31,8 +31,12 @@ struct PilotDesignTargets {
   double integral_ratio = 0.1;
   double attitude_integral_ratio = 0.3;  ///< the same for the pitch and roll attitude loops
   pilot::HumanOperatorParameters human;  ///< the delay and lag the gains are designed for
-  /// [kt] free-air airspeeds of the schedule points.
-  std::vector<double> airspeeds_kt{0, 10, 20, 30, 40, 50, 60};
+  /// [kt] free-air airspeeds of the schedule points, ascending from 0 (the hover, shared by every
+  /// azimuth); the second is the speed below which the azimuth's weight fades to none in hover.
+  std::vector<double> airspeeds_kt{0, 5, 10, 20, 30, 40, 50, 60};
+  /// Directions of flight through the air, equally spaced from straight ahead (8: every 45 deg;
+  /// pilot::PilotGainSchedule).
+  int azimuth_count = 8;
 };
 
 /// A design is accepted when the closed loop is stable and every crossing of every loop keeps this
@@ -46,8 +50,10 @@ inline constexpr int kMaxSweeps = 200;
 /// One schedule point: its trim, linear model, gains and the loops as achieved.
 struct PilotDesignPoint {
   double airspeed_mps = 0;
-  bool stable = false;   ///< trimmed, with a stable accepted design: the point is in the schedule
-  std::string failure;   ///< why the point was left out
+  double azimuth_deg = 0;  ///< [deg] direction of flight through the air, from the nose toward the right
+  bool stable = false;     ///< trimmed, with a stable accepted design
+  bool in_schedule = false;  ///< its gains are the schedule's at this point (a ray ends at its first untrimmed speed)
+  std::string failure;     ///< why the point was left out
   LinearPilotPlant plant;
   std::array<double, kPilotLoopCount> crossover_rad_s{};  ///< the design's crossovers (the targets, or regressed)
   PilotGainPoint gains{};
@@ -65,8 +71,12 @@ struct PilotDesign {
   std::vector<PilotDesignPoint> points;
 };
 
-/// Designs the gains at each airspeed of `targets`. A point whose trim fails is reported and left
-/// out of the schedule. @throws InputError naming the aircraft when no point trims.
+/// Designs the gains at the hover and at each speed of `targets` on each azimuth's ray (points
+/// designed in parallel, each on its own; the result does not depend on the threads). A ray ends at
+/// its first speed whose trim fails (reported; the schedule holds the last trimmed point's values
+/// beyond it). Points in `points`: the hover, then ray by ray in ascending speed.
+/// @throws InputError naming the aircraft when the hover does not trim, or naming the point when a
+/// point of the schedule trims but has no accepted design.
 PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const PilotDesignTargets& targets = {});
 
 /// The gains of one loop design at one point: solves every loop at its crossover in turn until no gain

@@ -4,7 +4,8 @@
 // Puma/frigate study). Position errors in the reference frame give velocity commands, velocity
 // errors (with an integral) give attitude commands with the reference's velocity and acceleration fed
 // forward; attitude errors with rate lead drive the cyclic; height and vertical speed drive the
-// collective; heading drives the pedal. Each loop's gain is looked up at the local mean airspeed.
+// collective; heading drives the pedal. Each loop's gain is looked up at the relative wind (the
+// speed and direction of the aircraft through the local mean air, pilot_gains.h).
 // The command goes through the human operator (human_operator.h) to the sticks.
 //
 // Acts once per time step (controls held through the RK4 stages), templated on the scalar like the
@@ -34,7 +35,9 @@ struct PilotInput {
   T roll_rad{}, pitch_rad{};       ///< [rad] Euler attitude (W)
   T heading_error_rad{};           ///< [rad] reference minus actual heading, wrapped to (-pi, pi]
   Vec3<T> rates_rad_s;             ///< [rad/s] p, q, r (body)
-  T airspeed_mps{};                ///< [m/s] local mean (not turbulent) horizontal airspeed: the schedule's variable
+  /// [m/s] the schedule's variable: the CG's horizontal velocity relative to the local mean (not
+  /// turbulent) air, along the aircraft's heading and to its right (pilot_gains.h).
+  T airspeed_forward_mps{}, airspeed_right_mps{};
 };
 
 /// Where the pilot starts from: the trial's trim, and the schedule's feed-forward at the trim's
@@ -42,7 +45,7 @@ struct PilotInput {
 struct PilotTrim {
   Sticks sticks_pct{};               ///< [%] the trial's trim sticks
   double pitch_rad = 0, roll_rad = 0;  ///< [rad] the trial's trim attitude
-  double airspeed_mps = 0;           ///< [m/s] local mean airspeed at the trim
+  double airspeed_forward_mps = 0, airspeed_right_mps = 0;  ///< [m/s] PilotInput's schedule variable at the trim
 };
 
 template <typename T>
@@ -70,11 +73,9 @@ template <typename T>
 SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, const PilotInput<T>& in, PilotState<T>& s,
                          double dt_s) {
   using rotorcraft::kGravity_mps2;
-  // The gains at the airspeed and at the trim's (the schedule's axis searched once for each).
-  const TableLookup<T> at_airspeed(g.airspeed_mps, in.airspeed_mps);
-  const TableLookup<double> at_trim_airspeed(g.airspeed_mps, trim.airspeed_mps);
-  auto k = [&](int index) { return at_airspeed(g.values[index]); };
-  auto k0 = [&](int index) { return at_trim_airspeed(g.values[index]); };
+  // The gains at the relative wind and at the trim's (the schedule's cell found once for each).
+  const GainScheduleLookup<T> k(g, in.airspeed_forward_mps, in.airspeed_right_mps);
+  const GainScheduleLookup<double> k0(g, trim.airspeed_forward_mps, trim.airspeed_right_mps);
   auto feed_forward = [&](int index, double at_trim) { return T(at_trim - k0(index)) + k(index); };
   const T g0(kGravity_mps2);
   // Velocity errors from the position loops.

@@ -1,9 +1,19 @@
 #pragma once
-// The multi-loop pilot's gains, scheduled on the local mean airspeed (docs/pilot_model.md). The
+// The multi-loop pilot's gains, scheduled on the relative wind (docs/pilot_model.md). The
 // engine only evaluates them; they are synthesised in fits/pilot_gain_synthesis.h from each
 // aircraft's linearised model (DESIGN.md: the engine depends on no other folder).
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
 #include <vector>
+
+#include "engine/core/demand.h"
+#include "engine/core/interpolation.h"
+#include "engine/core/scalar.h"
+#include "engine/core/units.h"
+#include "engine/core/vector_math.h"
 
 namespace deckwake::pilot {
 
@@ -45,9 +55,97 @@ enum : int {
 };
 }  // namespace gain
 
+/// The gains over the relative wind a deck pilot meets (docs/pilot_model.md, "Gain schedule"): the
+/// aircraft's velocity relative to the local mean air, in polar form in its heading frame (speed, and
+/// azimuth from the nose toward the right: 0 forward flight, 90 deg flight to the right, 180 deg
+/// rearward). Rays at `azimuth_count` equally spaced azimuths from 0 share the speed axis; its first
+/// point, 0, is the hover, the same values on every ray. Values are bilinear in (speed, azimuth),
+/// periodic in azimuth and held beyond the last speed, so no value jumps anywhere; below the second
+/// speed point the azimuth's weight fades with the speed to none in hover (the blend where the
+/// direction is undefined). A ray that stops trimming before the last speed holds its last trimmed
+/// point's values out to the end (fits/pilot_gain_synthesis.h). One ray: a schedule on speed alone.
 struct PilotGainSchedule {
-  std::vector<double> airspeed_mps;                    ///< [m/s] ascending schedule points
-  std::array<std::vector<double>, gain::kCount> values;  ///< each (airspeed_mps.size())
+  std::vector<double> airspeed_mps;  ///< [m/s] ascending speed points, the first 0 (hover)
+  int azimuth_count = 1;             ///< rays at azimuths 360 deg x r / azimuth_count, r = 0 .. count - 1
+  /// Each (azimuth_count x airspeed_mps.size()), ray by ray: values[i][r * airspeed_mps.size() + s].
+  std::array<std::vector<double>, gain::kCount> values;
+};
+
+/// The schedule at one relative wind: the cell is found once (per lane for packs) and serves every
+/// value looked up; the interpolation carries the derivative for differentiable scalars. Holds a
+/// reference to the schedule; use it while the schedule lives.
+template <typename T>
+class GainScheduleLookup {
+ public:
+  /// `forward_mps`, `right_mps`: [m/s] the aircraft's velocity relative to the local mean air, along
+  /// its heading and to its right (horizontal).
+  GainScheduleLookup(const PilotGainSchedule& g, const T& forward_mps, const T& right_mps) : g_(g) {
+    DECKWAKE_DEMAND(g.azimuth_count >= 1 && g.airspeed_mps.size() >= 2 && g.airspeed_mps.front() == 0.0);
+    if constexpr (kIsPack<T>) {
+      for (int i = 0; i < T::kLanes; ++i) cells_[static_cast<std::size_t>(i)] = Locate<double>(forward_mps.v[i], right_mps.v[i]);
+    } else {
+      cells_[0] = Locate<T>(forward_mps, right_mps);
+    }
+  }
+  /// Value `index` (gain::) at the relative wind.
+  T operator()(int index) const {
+    const std::vector<double>& y = g_.values[static_cast<std::size_t>(index)];
+    if constexpr (kIsPack<T>) {
+      T r;
+      for (int i = 0; i < T::kLanes; ++i) r.v[i] = Interpolate(y, cells_[static_cast<std::size_t>(i)]);
+      return r;
+    } else {
+      return Interpolate(y, cells_[0]);
+    }
+  }
+
+ private:
+  using Lane = std::conditional_t<kIsPack<T>, double, T>;
+  struct Cell {
+    std::size_t ray_a = 0, ray_b = 0, speed = 0;  ///< the two rays around the azimuth, the speed segment
+    Lane azimuth_fraction{}, speed_fraction{};     ///< [0, 1] toward ray_b, toward the next speed point
+  };
+  static constexpr std::size_t kLanes = [] {
+    if constexpr (kIsPack<T>) return static_cast<std::size_t>(T::kLanes);
+    else return std::size_t{1};
+  }();
+
+  template <typename S>
+  Cell Locate(const S& forward, const S& right) const {
+    Cell c;
+    const std::vector<double>& x = g_.airspeed_mps;
+    const S speed = math::Hypot(forward, right);
+    const AxisPosition at = LocateOnAxis(x, ValueOf(speed));
+    c.speed = at.cell;
+    if (ValueOf(speed) >= x.back()) {
+      c.speed_fraction = S(1.0);  // held beyond the last point
+    } else {
+      c.speed_fraction = (speed - S(x[at.cell])) * S(1.0 / (x[at.cell + 1] - x[at.cell]));
+    }
+    if (g_.azimuth_count == 1 || !(ValueOf(speed) > 0.0)) return c;  // one ray, or hover: no direction
+    const double rays_per_rad = g_.azimuth_count / (2.0 * units::kPi);
+    S azimuth = math::Atan2(right, forward);  // (-pi, pi]
+    if (ValueOf(azimuth) < 0) azimuth = azimuth + S(2.0 * units::kPi);
+    const S u = azimuth * S(rays_per_rad);
+    const auto ray = std::min(static_cast<std::size_t>(std::floor(ValueOf(u))), static_cast<std::size_t>(g_.azimuth_count - 1));
+    c.ray_a = ray;
+    c.ray_b = (ray + 1) % static_cast<std::size_t>(g_.azimuth_count);
+    c.azimuth_fraction = u - S(static_cast<double>(ray));
+    return c;
+  }
+  Lane Interpolate(const std::vector<double>& y, const Cell& c) const {
+    const std::size_t n = g_.airspeed_mps.size();
+    auto along = [&](std::size_t ray) {
+      const double y0 = y[ray * n + c.speed], y1 = y[ray * n + c.speed + 1];
+      return Lane(y0) + c.speed_fraction * Lane(y1 - y0);
+    };
+    const Lane a = along(c.ray_a);
+    if (c.ray_a == c.ray_b) return a;
+    return a + c.azimuth_fraction * (along(c.ray_b) - a);
+  }
+
+  const PilotGainSchedule& g_;
+  std::array<Cell, kLanes> cells_{};
 };
 
 }  // namespace deckwake::pilot

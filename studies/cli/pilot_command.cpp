@@ -1,5 +1,6 @@
 // `deckwake pilot --aircraft FILE`: the multi-loop pilot's gain schedule for an aircraft as JSON (its
-// design targets, and per schedule airspeed the design crossovers, every gain, and each loop's
+// design targets, the schedule's axes, and per schedule point (the hover, then each azimuth's ray by
+// speed) the design crossovers, every gain, and each loop's
 // crossover and phase margins measured on the linear model of aircraft plus pilot; docs/pilot_model.md).
 #include <cstdio>
 #include <iterator>
@@ -47,10 +48,15 @@ int RunPilot(const PilotOptions& o) {
   t["delay_s"] = targets.human.delay_s;
   t["neuromuscular_lag_s"] = targets.human.neuromuscular_lag_s;
   j["targets"] = t;
+  nlohmann::ordered_json axes;
+  for (double v : design.schedule.airspeed_mps) axes["airspeed_kt"].push_back(units::MpsToKnots(v));
+  for (int r = 0; r < design.schedule.azimuth_count; ++r) axes["azimuth_deg"].push_back(360.0 * r / design.schedule.azimuth_count);
+  j["schedule_axes"] = axes;
   for (const fits::PilotDesignPoint& p : design.points) {
     nlohmann::ordered_json q;
     q["airspeed_kt"] = units::MpsToKnots(p.airspeed_mps);
-    q["in_schedule"] = p.stable;
+    q["azimuth_deg"] = p.azimuth_deg;
+    q["in_schedule"] = p.in_schedule;
     q["failure"] = p.failure;
     if (p.stable) {
       for (int k = 0; k < fits::kPilotLoopCount; ++k) {

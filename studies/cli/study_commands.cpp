@@ -90,8 +90,6 @@ int RunStudy(const StudyOptions& o) {
   const bool quiet = o.quiet || rank != 0;  // under MPI rank 0 speaks for the job
   const LoadedStudy s = Load(o.study, quiet, /*warn=*/rank == 0);
   study::CheckRunDirectory(o.out, o.force, s.spec, o.resume);
-  const study::StudyFlight flight(s.spec, s.db, s.aircraft);
-  const study::StudyContext& context = flight.context();
   study::RunInfo info;
   info.threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   info.ranks = ranks;
@@ -116,6 +114,16 @@ int RunStudy(const StudyOptions& o) {
     lock.emplace(o.out);
     study::CheckRunDirectory(o.out, o.force, s.spec, o.resume);  // again, under the lock: another run may have ended in between
   }
+  // The pilot's gains and the wake model, after the lock (a run refused by it is refused at once); a
+  // failure here leaves no directory this run created.
+  std::optional<study::StudyFlight> flight;
+  try {
+    flight.emplace(s.spec, s.db, s.aircraft);
+  } catch (...) {
+    if (lock) study::RemoveFailedRunDirectory(o.out, lock->created_directory());
+    throw;
+  }
+  const study::StudyContext& context = flight->context();
   study::InstallRunStopHandlers();
   const std::size_t total = context.cells.size() * s.spec.trials_per_cell;
   const std::size_t mine = total / info.shard_count + (info.shard - 1 < total % info.shard_count ? 1 : 0);

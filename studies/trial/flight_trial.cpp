@@ -175,8 +175,10 @@ class TrialLane {
     {
       const frames::Rotation<double> R_WB = RotationFromQuaternion(&x_[state::kQuaternion]);
       const Vec3d v_W = R_WB * Vec3d{x_[state::kVelocity], x_[state::kVelocity + 1], x_[state::kVelocity + 2]};
-      const Vec3d air = sampler_.MeanAir(0, p0_W, R_WB, x_[state::kRotorSpeed], &x_[state::kFlap]).fuselage_W - v_W;
-      pilot_trim_.airspeed_mps = math::Hypot(air.x, air.y);
+      const Vec3d air = sampler_.MeanAir(0, p0_W, R_WB, x_[state::kRotorSpeed], &x_[state::kFlap]).fuselage_W;
+      const Vec3d airspeed = ToHeadingFrame(Euler321FromQuaternion(&x_[state::kQuaternion]).z, v_W - air);
+      pilot_trim_.airspeed_forward_mps = airspeed.x;
+      pilot_trim_.airspeed_right_mps = airspeed.y;
     }
     pilot::ResetPilot(pilot_trim_, pilot_state_, pilot::DelayLineSteps(spec.human.delay_s, dt_));
     steps_ = static_cast<std::size_t>(std::floor(spec.duration_s / dt_ + 1e-9));
@@ -221,8 +223,9 @@ class TrialLane {
       in.pitch_rad = euler_.y;
       in.heading_error_rad = WrapPi(heading_ref_ - euler_.z);
       in.rates_rad_s = {x_[state::kRate], x_[state::kRate + 1], x_[state::kRate + 2]};
-      const Vec3d airspeed_W = mean_air_W - v_W;
-      in.airspeed_mps = math::Hypot(airspeed_W.x, airspeed_W.y);
+      const Vec3d airspeed = ToHeadingFrame(euler_.z, v_W - mean_air_W);  // through the mean air, aircraft heading frame
+      in.airspeed_forward_mps = airspeed.x;
+      in.airspeed_right_mps = airspeed.y;
       sticks_ = pilot::ActPilot(*gains_, pilot_trim_, spec_.human, in, pilot_state_, dt_);
       u_ = BladeAnglesFromSticks(stick_map_, sticks_);
     }

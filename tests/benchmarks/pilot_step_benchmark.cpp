@@ -35,7 +35,8 @@ pilot::PilotInput<T> Input(int k) {
   in.pitch_rad = T(0.07);
   in.heading_error_rad = T(0.01);
   in.rates_rad_s = {T(0.01), T(-0.02), T(0.005)};
-  in.airspeed_mps = T(12.0 + std::sin(a));
+  in.airspeed_forward_mps = T(12.0 + std::sin(a));
+  in.airspeed_right_mps = T(3.0 * std::cos(a));  // between two rays of the schedule
   return in;
 }
 

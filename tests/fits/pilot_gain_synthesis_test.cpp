@@ -1,4 +1,5 @@
-// Tests fits/pilot_gain_synthesis.h on the three shipped aircraft: every schedule point's design is
+// Tests fits/pilot_gain_synthesis.h on the three shipped aircraft: the schedule covers the hover and
+// every 45 deg of azimuth to each ray's end, holding its last values beyond; every schedule point's design is
 // stable (closed-loop eigenvalues, the delay as a Pade approximant) with every loop's phase margin
 // at least kMinPhaseMarginDeg at every crossing; each loop's crossover, measured on the linear model
 // of aircraft plus pilot with the other loops closed, lies within 20 % of its design crossover (the
@@ -26,12 +27,48 @@ class PilotGainSynthesisTest : public ::testing::TestWithParam<const char*> {
   PilotDesignTargets targets_;
 };
 
+// "12.86 m/s at 45 deg"
+std::string Where(const PilotDesignPoint& p) { return std::to_string(p.airspeed_mps) + " m/s at " + std::to_string(p.azimuth_deg) + " deg"; }
+
+TEST_P(PilotGainSynthesisTest, TheScheduleCoversEveryAzimuthUpToItsEndAndHoldsBeyond) {
+  // The hover, then every azimuth's ray (every 45 deg) at every speed: a ray's points are in the
+  // schedule up to its first one without a trim or an accepted design, each left out says why, the
+  // schedule holds the ray's last values beyond it, and forward flight reaches 60 kt on every aircraft.
+  const PilotDesign d = Design();
+  const std::size_t speeds = targets_.airspeeds_kt.size(), rays = static_cast<std::size_t>(targets_.azimuth_count);
+  ASSERT_EQ(targets_.azimuth_count, 8);
+  ASSERT_EQ(d.points.size(), 1 + rays * (speeds - 1));
+  ASSERT_EQ(d.schedule.airspeed_mps.size(), speeds);
+  ASSERT_EQ(d.schedule.azimuth_count, targets_.azimuth_count);
+  EXPECT_TRUE(d.points.front().in_schedule);
+  for (std::size_t r = 0; r < rays; ++r) {
+    bool ended = false;
+    std::size_t last = 0;  // the ray's last point in the schedule (0: the hover)
+    for (std::size_t s = 1; s < speeds; ++s) {
+      const PilotDesignPoint& p = d.points[1 + r * (speeds - 1) + (s - 1)];
+      SCOPED_TRACE(Where(p));
+      EXPECT_NEAR(p.azimuth_deg, 45.0 * static_cast<double>(r), 1e-12);
+      EXPECT_NEAR(p.airspeed_mps, targets_.airspeeds_kt[s] * 0.514444, 1e-4);
+      ended = ended || !p.stable;
+      EXPECT_EQ(p.in_schedule, !ended);
+      if (!p.in_schedule) {
+        EXPECT_FALSE(p.failure.empty());
+      }
+      if (p.in_schedule) last = s;
+      const PilotGainPoint& source = last == 0 ? d.points.front().gains : d.points[1 + r * (speeds - 1) + (last - 1)].gains;
+      for (int i = 0; i < pilot::gain::kCount; ++i) EXPECT_EQ(d.schedule.values[i][r * speeds + s], source[i]) << i;
+    }
+    if (r == 0) {
+      EXPECT_EQ(last, speeds - 1) << "forward flight ends before 60 kt";
+    }
+  }
+}
+
 TEST_P(PilotGainSynthesisTest, EveryPointIsStableWithItsCrossoversWithin20PercentOfTheDesign) {
   const PilotDesign d = Design();
-  ASSERT_EQ(d.points.size(), targets_.airspeeds_kt.size());
-  ASSERT_EQ(d.schedule.airspeed_mps.size(), d.points.size());  // no point left out
   for (const PilotDesignPoint& p : d.points) {
-    SCOPED_TRACE(std::to_string(p.airspeed_mps) + " m/s");
+    if (!p.in_schedule) continue;
+    SCOPED_TRACE(Where(p));
     EXPECT_TRUE(p.stable) << p.failure;
     EXPECT_EQ(UnstableCount(ClosedLoopEigenvalues(p.plant, p.gains, targets_.human)), 0);
     EXPECT_LE(p.sweeps, kMaxSweeps);
@@ -79,7 +116,8 @@ TEST_P(PilotGainSynthesisTest, EachPointReportsItsLeastDampedModeAndTheLoopDrivi
   const PilotDesign d = Design();
   const PilotDesignPoint* worst = nullptr;
   for (const PilotDesignPoint& p : d.points) {
-    SCOPED_TRACE(std::to_string(p.airspeed_mps) + " m/s");
+    if (!p.in_schedule) continue;
+    SCOPED_TRACE(Where(p));
     const ClosedLoopMode m = LeastDampedMode(ClosedLoopEigenvalues(p.plant, p.gains, targets_.human));
     EXPECT_EQ(p.least_damped.eigenvalue, m.eigenvalue);
     EXPECT_GT(p.least_damped.damping_ratio, 0.0);  // stable
@@ -97,9 +135,9 @@ TEST_P(PilotGainSynthesisTest, EachPointReportsItsLeastDampedModeAndTheLoopDrivi
     if (!worst || p.least_damped.damping_ratio < worst->least_damped.damping_ratio) worst = &p;
   }
   ASSERT_NE(worst, nullptr);
-  std::printf("%s: least damped closed-loop mode %.3f rad/s, damping %.3f, at %.1f kt, driven by the %s loop\n", GetParam(),
-              worst->least_damped.frequency_rad_s, worst->least_damped.damping_ratio, worst->airspeed_mps / 0.514444,
-              kPilotLoopNames[worst->least_damped_loop]);
+  std::printf("%s: least damped closed-loop mode %.3f rad/s, damping %.3f, at %.1f kt, azimuth %.0f deg, driven by the %s loop\n",
+              GetParam(), worst->least_damped.frequency_rad_s, worst->least_damped.damping_ratio, worst->airspeed_mps / 0.514444,
+              worst->azimuth_deg, kPilotLoopNames[worst->least_damped_loop]);
 }
 
 TEST(PilotGainSynthesis, APointThatTrimsButHasNoAcceptedDesignFailsNamingThePoint) {
@@ -109,7 +147,8 @@ TEST(PilotGainSynthesis, APointThatTrimsButHasNoAcceptedDesignFailsNamingThePoin
   PilotDesignTargets t;
   t.crossover_rad_s[0] = t.crossover_rad_s[1] = 15;
   t.human.delay_s = 0.4;
-  t.airspeeds_kt = {0};
+  t.airspeeds_kt = {0, 10};
+  t.azimuth_count = 1;
   try {
     SynthesizePilotGains(a, t);
     FAIL() << "no error";

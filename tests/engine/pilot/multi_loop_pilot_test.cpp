@@ -29,7 +29,7 @@ PilotTrim Trim() {
   t.sticks_pct = {48.8, 49.5, 62.8, 40.9};
   t.pitch_rad = 0.07;
   t.roll_rad = -0.05;
-  t.airspeed_mps = 0.0;
+  t.airspeed_forward_mps = 0.0;
   return t;
 }
 
@@ -38,7 +38,7 @@ PilotInput<T> AtTrim(const PilotTrim& trim) {
   PilotInput<T> in;
   in.roll_rad = T(trim.roll_rad);
   in.pitch_rad = T(trim.pitch_rad);
-  in.airspeed_mps = T(trim.airspeed_mps);
+  in.airspeed_forward_mps = T(trim.airspeed_forward_mps);
   return in;
 }
 
@@ -116,7 +116,7 @@ TEST(MultiLoopPilot, PackLanesFlyLikeDoublesAndAStepAllocatesNothing) {
     in.pitch_rad = trim.pitch_rad - 0.01 * std::cos(2 * a);
     in.heading_error_rad = 0.05 * std::sin(a);
     in.rates_rad_s = {0.01 * std::cos(a), -0.02 * std::sin(a), 0.005};
-    in.airspeed_mps = 7.0 * lane + 2.0 * std::sin(a);  // lanes in different schedule cells
+    in.airspeed_forward_mps = 7.0 * lane + 2.0 * std::sin(a);  // lanes in different schedule cells
     return in;
   };
   for (int k = 0; k < 300; ++k) {
@@ -133,7 +133,7 @@ TEST(MultiLoopPilot, PackLanesFlyLikeDoublesAndAStepAllocatesNothing) {
       in.roll_rad.v[lane] = d.roll_rad;
       in.pitch_rad.v[lane] = d.pitch_rad;
       in.heading_error_rad.v[lane] = d.heading_error_rad;
-      in.airspeed_mps.v[lane] = d.airspeed_mps;
+      in.airspeed_forward_mps.v[lane] = d.airspeed_forward_mps;
     }
     const long before = testing::AllocationCount();
     const SticksOf<Pack> out = ActPilot(g, trim, human, in, packed, 0.01);

@@ -8,6 +8,7 @@
 
 #include "engine/airwake/database_io.h"
 #include "engine/core/input_error.h"
+#include "engine/pilot/multi_loop_pilot.h"
 #include "engine/rotorcraft/aircraft_io.h"
 #include "fits/band_rms.h"
 #include "fits/pilot_gain_synthesis.h"
@@ -522,31 +523,44 @@ TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   EXPECT_TRUE(r.metrics.has_value());  // metrics up to the divergence
 }
 
-TEST_F(FlightTrialTest, AStickRestingOnItsStopForTwoSecondsEndsTheTrialSaturated) {
-  // Gains designed for a 0.15 s delay, flown with 0.45 s in the default wake (50 kt from 15 deg,
-  // turbulence): the pilot oscillates until a stick rests on a stop. The trial ends `saturated`, its
-  // reason naming the stick and the stop, and the recorded sticks show that stick on that stop for
-  // the last kSaturationTime_s (and not before).
-  const airwake::AirwakeModel wake(*db_);
-  const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(*aircraft_).schedule;
-  TrialOptions options;
-  options.gains = &gains;
+// The hover from 40 m below the spot in still air, well away from the ship: a 40 m climb.
+TrialSpec StillAirClimbOf40m() {
   TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
-  s.wind_kt = 50;
-  s.beta_deg = 15;
-  s.manoeuvre.spot_S_m = {-60, 0, -40};  // high astern of the ship: no deck to hit first
-  s.start_S_m = s.manoeuvre.spot_S_m;
-  s.duration_s = 60;
-  s.turbulence_terms = 64;
-  s.human.delay_s = 0.45;
-  const TrialResult r = RunTrial(s, wake, *aircraft_, options);
+  s.wind_kt = 0;
+  s.turbulence = false;
+  s.manoeuvre.spot_S_m = {-200, 0, -70};
+  s.start_S_m = {-200, 0, -30};
+  s.duration_s = 40;
+  return s;
+}
+
+TEST_F(FlightTrialTest, AStickRestingOnItsStopForTwoSecondsEndsTheTrialSaturated) {
+  // A Lynx rigged so that its hover collective sits 1.5 % of travel below the upper stop (every blade
+  // angle's bias moved by the collective's column of the mixing: the same blade angles, the stick
+  // moved), asked to climb 40 m to its spot in still air well away from the ship: the collective goes
+  // to its stop and rests there. The trial ends `saturated`, its reason naming the stick and the
+  // stop, and the recorded sticks show that stick on that stop for the last kSaturationTime_s (and
+  // not before).
+  const airwake::AirwakeModel wake(*db_);
+  const TrialSpec s = StillAirClimbOf40m();
+  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;  // with the shipped rigging it climbs
+  const auto& u = free.trim.controls;
+  const double hover_pct = rotorcraft::SticksFromBladeAngles(aircraft_->controls, {u[0], u[1], u[2], u[3]})[pilot::kCollective];
+  rotorcraft::Aircraft rigged = *aircraft_;
+  ASSERT_TRUE(rigged.controls.has_mixing);
+  for (int b = 0; b < 4; ++b) rigged.controls.mixing_bias_rad[b] -= rigged.controls.mixing_rad_per_pct[b][pilot::kCollective] * (98.5 - hover_pct);
+  const TrialResult r = RunTrial(s, wake, rigged);
+  ASSERT_TRUE(r.trim.converged) << r.trim.failure;
+  const auto& ur = r.trim.controls;
+  ASSERT_NEAR(rotorcraft::SticksFromBladeAngles(rigged.controls, {ur[0], ur[1], ur[2], ur[3]})[pilot::kCollective], 98.5, 0.01);
   ASSERT_EQ(r.status, TrialStatus::kSaturated) << kTrialStatusNames[static_cast<int>(r.status)] << ": " << r.reason;
   int stick = -1;
   for (int i = 0; i < rotorcraft::kStickCount; ++i)
     if (r.reason.find(std::string("the ") + rotorcraft::kStickNames[i] + " stick") != std::string::npos) stick = i;
-  ASSERT_GE(stick, 0) << r.reason;
-  const bool lower = r.reason.find("lower stop") != std::string::npos;
-  const double stop = lower ? 0.0 : 100.0;
+  ASSERT_EQ(stick, pilot::kCollective) << r.reason;
+  ASSERT_NE(r.reason.find("upper stop"), std::string::npos) << r.reason;
+  const double stop = 100.0;
   const std::size_t held = static_cast<std::size_t>(std::llround(kSaturationTime_s / s.time_step_s));
   ASSERT_GT(r.samples.size(), held + 1);
   for (std::size_t k = r.samples.size() - held; k < r.samples.size(); ++k) EXPECT_EQ(r.samples[k].sticks_pct[stick], stop) << k;
@@ -561,12 +575,7 @@ TEST_F(FlightTrialTest, ARotorDroopAtTheEnginesPowerLimitEndsTheTrialPowerLimite
   // rotor speed droops, and the trial ends `power_limited` once it is below 95 % of nominal with the
   // engine at its limit; the last recorded rotor speed is within a step of that.
   const airwake::AirwakeModel wake(*db_);
-  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
-  s.wind_kt = 0;
-  s.turbulence = false;
-  s.manoeuvre.spot_S_m = {-200, 0, -70};
-  s.start_S_m = {-200, 0, -30};
-  s.duration_s = 40;
+  const TrialSpec s = StillAirClimbOf40m();
   const TrialResult free = RunTrial(s, wake, *aircraft_);
   ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;  // with the shipped engine it climbs
   rotorcraft::Aircraft weak = *aircraft_;
