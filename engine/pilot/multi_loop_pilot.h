@@ -53,6 +53,7 @@ struct PilotState {
   /// [m], [m], [m], [rad s] x 3: the x and y velocity, vertical-speed, heading, pitch and roll error integrals
   T integral[6] = {T(0), T(0), T(0), T(0), T(0), T(0)};
   Vec3<T> previous_velocity_mps;  ///< [m/s] last step's velocity_mps: the perceived acceleration is its backward difference
+  SticksOf<T> error_command{};    ///< [%] the last command less its feed-forward: each loop's error times its gain (the remnant's signal)
   bool started = false;
   HumanOperatorState<T> human;
 };
@@ -93,15 +94,16 @@ SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, cons
                       k(gain::kVelocityX) * (ex + k(gain::kVelocityIntegralX) * s.integral[0] + k(gain::kVelocityLeadX) * dax) / g0;
   const T roll_cmd = feed_forward(gain::kTrimRoll, trim.roll_rad) + in.reference_acceleration_mps2.y / g0 +
                      k(gain::kVelocityY) * (ey + k(gain::kVelocityIntegralY) * s.integral[1] + k(gain::kVelocityLeadY) * day) / g0;
+  SticksOf<T>& driven = s.error_command;  // the loops' part of the command
+  driven[kLongitudinal] = k(gain::kPitch) * ((pitch_cmd - in.pitch_rad + k(gain::kPitchIntegral) * s.integral[4]) - k(gain::kPitchLead) * in.rates_rad_s.y);
+  driven[kLateral] = k(gain::kRoll) * ((roll_cmd - in.roll_rad + k(gain::kRollIntegral) * s.integral[5]) - k(gain::kRollLead) * in.rates_rad_s.x);
+  driven[kCollective] = k(gain::kVerticalSpeed) * (ez + k(gain::kVerticalSpeedIntegral) * s.integral[2]);
+  driven[kPedal] = k(gain::kHeading) * ((in.heading_error_rad + k(gain::kHeadingIntegral) * s.integral[3]) - k(gain::kHeadingLead) * in.rates_rad_s.z);
   SticksOf<T> c;
-  c[kLongitudinal] = feed_forward(gain::kTrimStickLongitudinal, trim.sticks_pct[kLongitudinal]) +
-                     k(gain::kPitch) * ((pitch_cmd - in.pitch_rad + k(gain::kPitchIntegral) * s.integral[4]) - k(gain::kPitchLead) * in.rates_rad_s.y);
-  c[kLateral] = feed_forward(gain::kTrimStickLateral, trim.sticks_pct[kLateral]) +
-                k(gain::kRoll) * ((roll_cmd - in.roll_rad + k(gain::kRollIntegral) * s.integral[5]) - k(gain::kRollLead) * in.rates_rad_s.x);
-  c[kCollective] = feed_forward(gain::kTrimStickCollective, trim.sticks_pct[kCollective]) +
-                   k(gain::kVerticalSpeed) * (ez + k(gain::kVerticalSpeedIntegral) * s.integral[2]);
-  c[kPedal] = feed_forward(gain::kTrimStickPedal, trim.sticks_pct[kPedal]) +
-              k(gain::kHeading) * ((in.heading_error_rad + k(gain::kHeadingIntegral) * s.integral[3]) - k(gain::kHeadingLead) * in.rates_rad_s.z);
+  c[kLongitudinal] = feed_forward(gain::kTrimStickLongitudinal, trim.sticks_pct[kLongitudinal]) + driven[kLongitudinal];
+  c[kLateral] = feed_forward(gain::kTrimStickLateral, trim.sticks_pct[kLateral]) + driven[kLateral];
+  c[kCollective] = feed_forward(gain::kTrimStickCollective, trim.sticks_pct[kCollective]) + driven[kCollective];
+  c[kPedal] = feed_forward(gain::kTrimStickPedal, trim.sticks_pct[kPedal]) + driven[kPedal];
   // Integrators, frozen while their stick rests on a stop.
   const T errors[6] = {ex, ey, ez, in.heading_error_rad, pitch_cmd - in.pitch_rad, roll_cmd - in.roll_rad};
   const int axis_stick[6] = {kLongitudinal, kLateral, kCollective, kPedal, kLongitudinal, kLateral};

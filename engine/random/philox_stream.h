@@ -21,6 +21,7 @@ enum class Stream : std::uint32_t {
   kInitialConditionScatter = 2,
   kShipMotionPhases = 3,
   kSyntheticDatabase = 4,      ///< `deckwake db synth`: synthetic measurement records
+  kPilotRemnant = 5,           ///< the pilot's remnant (engine/pilot/pilot_remnant.h): slot 0..1, draw = time step
 };
 
 /// The four 32-bit words of one Philox4x32-10 block.

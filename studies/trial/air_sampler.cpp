@@ -55,7 +55,9 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     o.term_count = spec.turbulence_terms;
     o.time_step_s = spec.time_step_s;
     const double nyquist = 0.5 / spec.time_step_s;
-    const airwake::AirwakeModel::Band band = wake.TabulatedBand(s0);
+    // The database's tabulated band (also in the free stream alone, so that away from the ship both
+    // airs synthesise the same turbulence).
+    const airwake::AirwakeModel::Band band = wake.TabulatedBand(wake.Resolve(condition_, Pose(0)));
     o.max_frequency_hz = band.high_hz > 0 ? std::min(nyquist, band.high_hz) : nyquist;
     o.min_frequency_hz = std::min(1.0 / spec.duration_s, 0.1 * o.max_frequency_hz);
     // Convected: one set of three channels for the most upstream point, delayed to the others.
@@ -88,6 +90,15 @@ AirSampler::AirSampler(const TrialSpec& spec, const airwake::AirwakeModel& wake,
     psd_.resize(o.term_count);
     turbulence_.resize(slots.size());
   }
+}
+
+airwake::WakeState AirSampler::Resolve(const ship::ShipPose& pose) const {
+  airwake::WakeState state = wake_.Resolve(condition_, pose);
+  if (spec_.air == AirSource::kFreeStream) {
+    state.answer.count = 0;
+    state.answer.domain = airwake::Domain::kBoundaryLayerOnly;
+  }
+  return state;
 }
 
 AirAtElements<double> AirSampler::MeanAir(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, double omega,

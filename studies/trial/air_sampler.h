@@ -74,7 +74,10 @@ class AirSampler {
   };
 
   /// The wake state for the ship at `pose` (its bank and yaw set the configuration weights).
-  airwake::WakeState State(const ship::ShipPose& pose) const { return fixed_state_ ? *fixed_state_ : wake_.Resolve(condition_, pose); }
+  airwake::WakeState State(const ship::ShipPose& pose) const { return fixed_state_ ? *fixed_state_ : Resolve(pose); }
+  /// The wake state at `pose`; in the free stream alone (TrialSpec::air) without any configuration,
+  /// so that every point is answered by the boundary layer and the atmosphere.
+  airwake::WakeState Resolve(const ship::ShipPose& pose) const;
   /// `near` (optional): the points' stencil cells a step ago, where each search starts.
   SampledMean SampleMean(double t, const Vec3d& p_WB_W, const frames::Rotation<double>& R_WB, const double flap[3],
                          const std::array<airwake::AirwakeModel::StencilCells, rotorcraft::kElementPointCount>* near = nullptr) const;

@@ -9,6 +9,8 @@
 #include "engine/airwake/validity_domain.h"
 #include "engine/core/units.h"
 #include "engine/pilot/multi_loop_pilot.h"
+#include "engine/pilot/pilot_remnant.h"
+#include "engine/random/philox_stream.h"
 #include "engine/pilot/reference_trajectory.h"
 #include "engine/rotorcraft/integrator.h"
 #include "engine/rotorcraft/quaternion.h"
@@ -195,6 +197,15 @@ class TrialLane {
   const ControlVector<double>& controls() const { return u_; }
   const AirAtElements<double>& air() const { return air_; }
 
+  /// Four independent standard normals for step k's pilot remnant (one per stick, kStickNames
+  /// order), from the trial's own Philox stream: nothing else draws from it.
+  pilot::SticksOf<double> RemnantNormals(std::size_t k) const {
+    const auto step = static_cast<std::uint32_t>(k);
+    const random::NormalPair a = random::NormalsFromWords(random::PhiloxWords(spec_.seed, spec_.trial_id, random::Stream::kPilotRemnant, 0, step));
+    const random::NormalPair b = random::NormalsFromWords(random::PhiloxWords(spec_.seed, spec_.trial_id, random::Stream::kPilotRemnant, 1, step));
+    return {a.first, a.second, b.first, b.second};
+  }
+
   /// Samples the wake and runs the pilot for step k: state(), controls() and air() are then the step's.
   void BeginStep(std::size_t k) {
     const double t = static_cast<double>(k) * dt_;
@@ -226,7 +237,9 @@ class TrialLane {
       const Vec3d airspeed = ToHeadingFrame(euler_.z, v_W - mean_air_W);  // through the mean air, aircraft heading frame
       in.airspeed_forward_mps = airspeed.x;
       in.airspeed_right_mps = airspeed.y;
-      sticks_ = pilot::ActPilot(*gains_, pilot_trim_, spec_.human, in, pilot_state_, dt_);
+      pilot::SticksOf<double> command = pilot::PilotCommand(*gains_, pilot_trim_, in, pilot_state_, dt_);
+      if (spec_.remnant.enabled()) pilot::AddRemnant(spec_.remnant, dt_, pilot_state_.error_command, RemnantNormals(k), remnant_, command);
+      sticks_ = pilot::ActHumanOperator(spec_.human, dt_, command, pilot_state_.human);
       u_ = BladeAnglesFromSticks(stick_map_, sticks_);
     }
   }
@@ -348,6 +361,7 @@ class TrialLane {
   StickMap stick_map_;
   pilot::PilotTrim pilot_trim_;
   pilot::PilotState<double> pilot_state_;
+  pilot::RemnantState<double> remnant_;
   MetricsAccumulator whole_, hold_;
   StateVector<double> x_{};
   ControlVector<double> u_{};

@@ -105,7 +105,8 @@ void CheckManoeuvreStart(const io::JsonObject& o, TrialSpec& s) {
 }
 
 void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
-  p.RejectUnknownKeys({"type", "delay_s", "neuromuscular_lag_s", "rate_limits_pct_per_s", "crossover_rad_s", "lead_phase_margin_deg"});
+  p.RejectUnknownKeys({"type", "delay_s", "neuromuscular_lag_s", "rate_limits_pct_per_s", "crossover_rad_s", "lead_phase_margin_deg",
+                       "integral_ratio", "attitude_integral_ratio", "remnant"});
   s.pilot = p.Choice("type", {"open-loop", "multi-loop"}) == 0 ? PilotType::kOpenLoop : PilotType::kMultiLoop;
   if (!s.has_manoeuvre) throw InputError(p.FieldWhere("type"), "", "a pilot needs a manoeuvre to fly (add a \"manoeuvre\" object)");
   pilot::HumanOperatorParameters& h = s.human;
@@ -120,6 +121,12 @@ void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
     for (int i = 0; i < rotorcraft::kStickCount; ++i)
       h.rate_limit_pct_per_s[i] = NumberIn(r, rotorcraft::kStickNames[i], h.rate_limit_pct_per_s[i], 0, 10000, true, "must lie in (0, 10000] %/s");
   }
+  if (p.Has("remnant")) {
+    const io::JsonObject r = p.Object("remnant");
+    r.RejectUnknownKeys({"noise_ratio", "window_s"});
+    s.remnant.noise_ratio = NumberIn(r, "noise_ratio", pilot::kLevisonNoiseRatio, 0, 1, true, "must lie in (0, 1] (0.01 is -20 dB)");
+    s.remnant.window_s = NumberIn(r, "window_s", s.remnant.window_s, 0, 600, true, "must lie in (0, 600] s");
+  }
   fits::PilotDesignTargets& d = s.pilot_design;
   d.human = h;  // the pilot adapts his gains to his own delay and lag (McRuer's adjustment rule)
   if (p.Has("crossover_rad_s")) {
@@ -128,12 +135,25 @@ void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
     for (int k = 0; k < fits::kPilotLoopCount; ++k)
       d.crossover_rad_s[k] = NumberIn(c, fits::kPilotLoopNames[k], d.crossover_rad_s[k], 0, 20, true, "must lie in (0, 20] rad/s");
   }
-  // One margin for every lead loop, when given (the defaults differ per loop: docs/pilot_model.md).
-  if (p.Has("lead_phase_margin_deg")) {
+  // One margin for every lead loop (a number), or per lead loop by name (an object; the defaults
+  // differ per loop: docs/pilot_model.md).
+  if (p.Has("lead_phase_margin_deg") && p.Raw("lead_phase_margin_deg").is_object()) {
+    const io::JsonObject m = p.Object("lead_phase_margin_deg");
+    std::vector<std::string> lead_loops;
+    for (int k = 0; k < fits::kPilotLoopCount; ++k)
+      if (d.lead_phase_margin_deg[k] > 0) lead_loops.emplace_back(fits::kPilotLoopNames[k]);
+    m.RejectUnknownKeys(lead_loops);
+    for (int k = 0; k < fits::kPilotLoopCount; ++k)
+      if (d.lead_phase_margin_deg[k] > 0)
+        d.lead_phase_margin_deg[k] = NumberIn(m, fits::kPilotLoopNames[k], d.lead_phase_margin_deg[k], 0, 90, true, "must lie in (0, 90] deg");
+  } else if (p.Has("lead_phase_margin_deg")) {
     const double margin = NumberIn(p, "lead_phase_margin_deg", 0, 0, 90, true, "must lie in (0, 90] deg");
     for (double& m : d.lead_phase_margin_deg)
       if (m > 0) m = margin;
   }
+  d.integral_ratio = NumberIn(p, "integral_ratio", d.integral_ratio, 0, 1, true, "must lie in (0, 1] (of the loop's crossover)");
+  d.attitude_integral_ratio =
+      NumberIn(p, "attitude_integral_ratio", d.attitude_integral_ratio, 0, 1, true, "must lie in (0, 1] (of the loop's crossover)");
 }
 
 std::string RelativeTo(const std::string& file, const std::string& path) {
@@ -215,10 +235,11 @@ TrialSpec LoadTrialSpec(const std::string& path) {
   o.RequireFormat("deckwake-trial");
   o.RejectUnknownKeys({"format", "description", "ship_database", "wind_kt", "beta_deg", "ship_speed_kt", "ship_motion",
                        "aircraft", "coupling", "phi_deg", "turbulence", "start", "manoeuvre", "pilot", "duration_s", "time_step_s",
-                       "output_every", "seed", "trial_id"});
+                       "output_every", "seed", "trial_id", "air"});
   TrialSpec s;
   s.path = path;
   ParseFlightSettings(o, path, s);
+  if (o.Has("air")) s.air = o.Choice("air", {"ship-wake", "free-stream"}) == 0 ? AirSource::kShipWake : AirSource::kFreeStream;
   s.wind_kt = o.Number("wind_kt");
   s.beta_deg = o.Number("beta_deg");
   s.ship_speed_kt = o.NumberOr("ship_speed_kt", 0);

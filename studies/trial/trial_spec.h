@@ -14,6 +14,7 @@
 #include "engine/airwake/spectrum_refresh.h"
 #include "engine/turbulence/high_frequency_correction.h"
 #include "engine/turbulence/turbulence_method.h"
+#include "engine/pilot/pilot_remnant.h"
 #include "fits/pilot_gain_synthesis.h"
 
 namespace deckwake::trial {
@@ -25,6 +26,11 @@ enum class Coupling { kMassPoint, kMultiElement };
 /// one (scaled to the point's local turbulence level), or correlated: each point its own filter processes
 /// with their noise correlated by the database's spatial correlation model (turbulence method filters only).
 enum class TurbulencePhase { kIdentical, kIndependent, kConvected, kCorrelated };
+/// The air a trial flies in: the ship's air-wake (mean and turbulence over the database's volume,
+/// the free stream outside it), or the free stream alone everywhere (the same wind over the sea with
+/// the database's boundary-layer profile and the atmosphere's turbulence, the ship's own effect left
+/// out: a pilot's or an aircraft's behaviour without the wake, docs/trial_format.md).
+enum class AirSource { kShipWake, kFreeStream };
 /// Who flies: nobody (controls held at trim) or the multi-loop pilot (engine/pilot/multi_loop_pilot.h).
 enum class PilotType { kOpenLoop, kMultiLoop };
 
@@ -36,6 +42,7 @@ struct TrialSpec {
   ship::ShipMotion ship_motion;
   std::string ship_motion_path;     ///< its file, empty when the ship does not move
   Coupling coupling = Coupling::kMassPoint;
+  AirSource air = AirSource::kShipWake;
   bool turbulence = true;
   TurbulencePhase phase = TurbulencePhase::kIdentical;
   std::size_t turbulence_terms = 128;
@@ -51,6 +58,7 @@ struct TrialSpec {
   double approach_speed_mps = 0;    ///< [m/s] the approach's initial ground speed relative to the ship
   PilotType pilot = PilotType::kOpenLoop;
   pilot::HumanOperatorParameters human;  ///< the pilot's delay, lag and rate limits
+  pilot::RemnantParameters remnant;      ///< the pilot's remnant (off unless the file asks for it)
   fits::PilotDesignTargets pilot_design; ///< the gain synthesis' targets (defaults, or the file's overrides)
   double duration_s = 10, time_step_s = 0.01;
   std::size_t output_every = 1;     ///< write every n-th step

@@ -590,5 +590,67 @@ TEST_F(FlightTrialTest, ARotorDroopAtTheEnginesPowerLimitEndsTheTrialPowerLimite
   EXPECT_FALSE(IsCompletedOutcome(r.status));
 }
 
+TEST_F(FlightTrialTest, TheFreeStreamLeavesTheShipsWakeOutEverywhereAndEqualsTheWakeWhereItHasNone) {
+  // "air": "free-stream" (docs/trial_format.md): over the deck in 50 kt from 15 deg with turbulence,
+  // every sample is answered by the boundary layer alone and the flight differs from the one through
+  // the wake, which meets measured data; 200 m astern, outside the database's volume, the two are
+  // the same flight bit for bit.
+  const airwake::AirwakeModel wake(*db_);
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.wind_kt = 50;
+  s.beta_deg = 15;
+  s.duration_s = 10;
+  s.turbulence_terms = 32;
+  const TrialResult through_wake = RunTrial(s, wake, *aircraft_);
+  s.air = AirSource::kFreeStream;
+  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  ASSERT_EQ(through_wake.status, TrialStatus::kCompleted) << through_wake.reason;
+  ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;
+  EXPECT_EQ(through_wake.least_measured_domain, airwake::Domain::kMeasured);
+  EXPECT_EQ(free.least_measured_domain, airwake::Domain::kBoundaryLayerOnly);
+  EXPECT_NE(free.metrics->rms_position_error_m, through_wake.metrics->rms_position_error_m);
+  s.manoeuvre.spot_S_m = {-200, 0, -30};
+  s.start_S_m = s.manoeuvre.spot_S_m;
+  const TrialResult far_free = RunTrial(s, wake, *aircraft_);
+  s.air = AirSource::kShipWake;
+  const TrialResult far_wake = RunTrial(s, wake, *aircraft_);
+  ASSERT_EQ(far_free.status, TrialStatus::kCompleted) << far_free.reason;
+  EXPECT_EQ(far_wake.least_measured_domain, airwake::Domain::kBoundaryLayerOnly);
+  ASSERT_EQ(far_free.samples.size(), far_wake.samples.size());
+  for (std::size_t k = 0; k < far_free.samples.size(); ++k) {
+    ASSERT_EQ(far_free.samples[k].p_S, far_wake.samples[k].p_S) << k;
+    ASSERT_EQ(far_free.samples[k].sticks_pct, far_wake.samples[k].sticks_pct) << k;
+  }
+}
+
+TEST_F(FlightTrialTest, ThePilotsRemnantMovesTheSticksReproduciblyAndOnlyWhenAskedFor) {
+  // The still-air hover from 3 m aft, no turbulence: without a remnant the pilot's sticks are smooth
+  // and the same spec flies the same bits; with Levison's -20 dB remnant the sticks move more (the
+  // control-rate RMS of every axis rises), the hover still settles, a rerun gives the same bits and
+  // another trial id other noise.
+  const airwake::AirwakeModel wake(*db_);
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.turbulence = false;
+  s.duration_s = 30;
+  s.start_S_m = s.manoeuvre.spot_S_m + Vec3d{-3, 0, 0};
+  const TrialResult quiet = RunTrial(s, wake, *aircraft_);
+  s.remnant.noise_ratio = pilot::kLevisonNoiseRatio;
+  const TrialResult noisy = RunTrial(s, wake, *aircraft_);
+  const TrialResult again = RunTrial(s, wake, *aircraft_);
+  s.trial_id = 1;
+  const TrialResult other = RunTrial(s, wake, *aircraft_);
+  for (const TrialResult* r : {&quiet, &noisy, &other}) ASSERT_EQ(r->status, TrialStatus::kCompleted) << r->reason;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_GT(noisy.metrics->rms_control_rate_pct_per_s[i], 1.1 * quiet.metrics->rms_control_rate_pct_per_s[i]) << kAxisNames[i];
+  EXPECT_LT(Distance(noisy.samples.back().p_S, s.manoeuvre.spot_S_m), 0.5);
+  ASSERT_EQ(noisy.samples.size(), again.samples.size());
+  bool differs = false;
+  for (std::size_t k = 0; k < noisy.samples.size(); ++k) {
+    ASSERT_EQ(noisy.samples[k].sticks_pct, again.samples[k].sticks_pct) << k;
+    differs = differs || noisy.samples[k].sticks_pct != other.samples[k].sticks_pct;
+  }
+  EXPECT_TRUE(differs);
+}
+
 }  // namespace
 }  // namespace deckwake::trial

@@ -153,6 +153,33 @@ TEST(TrialSpec, ManoeuvresAndPilotsLoadWithTheirDefaults) {
   for (int k = 0; k < fits::kPilotLoopCount; ++k)
     EXPECT_EQ(m.pilot_design.lead_phase_margin_deg[k], defaults.lead_phase_margin_deg[k] > 0 ? 50.0 : 0.0) << fits::kPilotLoopNames[k];
   EXPECT_EQ(h.pilot_design.lead_phase_margin_deg, defaults.lead_phase_margin_deg);
+  // Without the keys: the ship's wake, no remnant, the default integral ratios.
+  EXPECT_EQ(h.air, AirSource::kShipWake);
+  EXPECT_FALSE(h.remnant.enabled());
+  EXPECT_EQ(h.pilot_design.integral_ratio, defaults.integral_ratio);
+  EXPECT_EQ(h.pilot_design.attitude_integral_ratio, defaults.attitude_integral_ratio);
+}
+
+TEST(TrialSpec, TheFreeStreamTheRemnantAndPerLoopDesignOverridesLoad) {
+  // "air": "free-stream"; a remnant object (its ratio defaulting to Levison's -20 dB); a margin per
+  // lead loop by name (the others keep theirs); the integral ratios.
+  testing::TemporaryDirectory dir;
+  testing::WriteFile(dir.Sub("t.json"), R"({"format": "deckwake-trial", "ship_database": "db", "aircraft": "a.json", "wind_kt": 25,
+    "beta_deg": 0, "coupling": "mass-point", "air": "free-stream", "manoeuvre": {"type": "hover"},
+    "pilot": {"type": "multi-loop", "remnant": {"window_s": 8}, "lead_phase_margin_deg": {"heading": 60},
+              "integral_ratio": 0.05, "attitude_integral_ratio": 0.2},
+    "duration_s": 5, "time_step_s": 0.01})");
+  const TrialSpec t = LoadTrialSpec(dir.Sub("t.json"));
+  EXPECT_EQ(t.air, AirSource::kFreeStream);
+  EXPECT_TRUE(t.remnant.enabled());
+  EXPECT_EQ(t.remnant.noise_ratio, pilot::kLevisonNoiseRatio);
+  EXPECT_EQ(t.remnant.window_s, 8.0);
+  const fits::PilotDesignTargets defaults;
+  for (int k = 0; k < fits::kPilotLoopCount; ++k)
+    EXPECT_EQ(t.pilot_design.lead_phase_margin_deg[k], k == static_cast<int>(fits::PilotLoop::kHeading) ? 60.0 : defaults.lead_phase_margin_deg[k])
+        << fits::kPilotLoopNames[k];
+  EXPECT_EQ(t.pilot_design.integral_ratio, 0.05);
+  EXPECT_EQ(t.pilot_design.attitude_integral_ratio, 0.2);
 }
 
 TEST(TrialSpec, RejectsBadManoeuvresAndPilots) {
@@ -188,6 +215,14 @@ TEST(TrialSpec, RejectsBadManoeuvresAndPilots) {
       {R"("delay_s": 0.15)", R"("delay_s": 0.15, "crossover_rad_s": {"pitch": 2})", "pitch"},
       {R"("delay_s": 0.15)", R"("delay_s": 0.15, "crossover_rad_s": {"height": 50})", "height"},
       {R"("time_step_s": 0.01)", R"("time_step_s": 0.0002)", "time steps of history"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "lead_phase_margin_deg": {"height": 40})", "height"},  // no lead there
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "lead_phase_margin_deg": {"heading": 95})", "/pilot/lead_phase_margin_deg/heading"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "integral_ratio": 0)", "/pilot/integral_ratio"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "attitude_integral_ratio": 1.5)", "/pilot/attitude_integral_ratio"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "remnant": {"noise_ratio": 0})", "/pilot/remnant/noise_ratio"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "remnant": {"window_s": -1})", "/pilot/remnant/window_s"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "remnant": {"ratio": 0.01})", "ratio"},
+      {R"("coupling": "mass-point")", R"("coupling": "mass-point", "air": "none")", "/air"},
   };
   for (const Case& c : cases) ExpectRefused(dir, good, c.from, c.to, c.needle);
   // A hover starts at rest; a pilot needs a manoeuvre.
