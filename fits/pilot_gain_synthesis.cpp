@@ -53,12 +53,12 @@ double LoopSign(const LinearPilotPlant& plant, int k) {
 // Loop k's gain (and lead) so that |L(j w)| = 1 with the target phase margin. With the loop broken at
 // its own output the others do not depend on it, so L is linear in the gain and affine in the lead:
 // L = K (alpha + T beta). Where no lead in [0, max_lead_s] gives the target margin, the lead closest to it.
+// `P` is the plant's response at loop k's crossover (PlantResponse: fixed over the sweeps, so computed once).
 void SolveLoop(const LinearPilotPlant& plant, const PilotDesignTargets& targets, const std::array<double, kPilotLoopCount>& crossover,
-               int k, PilotGainPoint& g) {
+               int k, const Eigen::MatrixXcd& P, PilotGainPoint& g) {
   const LoopParameters& p = kLoopParameters[k];
   const double w = crossover[k], sign = LoopSign(plant, k);
   const PilotLoop loop = static_cast<PilotLoop>(k);
-  const Eigen::MatrixXcd P = PlantResponse(plant, w);
   PilotGainPoint unit = g;
   unit[p.gain] = 1.0;
   if (p.lead >= 0) unit[p.lead] = 0.0;
@@ -177,10 +177,12 @@ PilotGainPoint SolveLoopGains(const LinearPilotPlant& plant, const PilotDesignTa
   for (int k = 0; k < kPilotLoopCount; ++k)
     if (kLoopParameters[k].integral >= 0)
       g[kLoopParameters[k].integral] = (k < 2 ? targets.attitude_integral_ratio : targets.integral_ratio) * crossover[k];
+  std::array<Eigen::MatrixXcd, kPilotLoopCount> response;
+  for (int k = 0; k < kPilotLoopCount; ++k) response[k] = PlantResponse(plant, crossover[k]);
   int n = 0;
   for (; n < kMaxSweeps; ++n) {
     const PilotGainPoint before = g;
-    for (int k = 0; k < kPilotLoopCount; ++k) SolveLoop(plant, targets, crossover, k, g);
+    for (int k = 0; k < kPilotLoopCount; ++k) SolveLoop(plant, targets, crossover, k, response[k], g);
     double change = 0;
     for (int i = 0; i < kCount; ++i)
       if (g[i] != 0) change = std::max(change, std::abs(g[i] - before[i]) / std::abs(g[i]));
