@@ -127,7 +127,9 @@ class GainScheduleLookup {
     S azimuth = math::Atan2(right, forward);  // (-pi, pi]
     if (ValueOf(azimuth) < 0) azimuth = azimuth + S(2.0 * units::kPi);
     const S u = azimuth * S(rays_per_rad);
-    const auto ray = std::min(static_cast<std::size_t>(std::floor(ValueOf(u))), static_cast<std::size_t>(g_.azimuth_count - 1));
+    // The ray below, held inside 0 .. count - 1 (a non-finite wind, which a trial ends on, reads ray 0).
+    const double below = std::floor(ValueOf(u));
+    const std::size_t ray = below >= 1 ? std::min(static_cast<std::size_t>(below), static_cast<std::size_t>(g_.azimuth_count - 1)) : 0;
     c.ray_a = ray;
     c.ray_b = (ray + 1) % static_cast<std::size_t>(g_.azimuth_count);
     c.azimuth_fraction = u - S(static_cast<double>(ray));
