@@ -32,6 +32,10 @@ struct PilotInput {
   Vec3<T> velocity_mps;            ///< [m/s] CG velocity relative to the reference's frame
   Vec3<T> reference_velocity_mps;  ///< [m/s]
   Vec3<T> reference_acceleration_mps2;
+  /// [m/s^2] pursuit preview: the reference's acceleration a preview time ahead less its present one
+  /// (zero without preview). It is added to the acceleration fed forward into the attitude commands
+  /// only: a pilot flying a manoeuvre he knows leads its accelerations by his own response time.
+  Vec3<T> acceleration_preview_mps2;
   T roll_rad{}, pitch_rad{};       ///< [rad] Euler attitude (W)
   T heading_error_rad{};           ///< [rad] reference minus actual heading, wrapped to (-pi, pi]
   Vec3<T> rates_rad_s;             ///< [rad/s] p, q, r (body)
@@ -90,9 +94,9 @@ SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, cons
   s.started = true;
   const T dax = in.reference_acceleration_mps2.x - acceleration.x, day = in.reference_acceleration_mps2.y - acceleration.y;
   // Attitude commands: nose down accelerates forward, right wing down to the right.
-  const T pitch_cmd = feed_forward(gain::kTrimPitch, trim.pitch_rad) - in.reference_acceleration_mps2.x / g0 +
+  const T pitch_cmd = feed_forward(gain::kTrimPitch, trim.pitch_rad) - (in.reference_acceleration_mps2.x + in.acceleration_preview_mps2.x) / g0 +
                       k(gain::kVelocityX) * (ex + k(gain::kVelocityIntegralX) * s.integral[0] + k(gain::kVelocityLeadX) * dax) / g0;
-  const T roll_cmd = feed_forward(gain::kTrimRoll, trim.roll_rad) + in.reference_acceleration_mps2.y / g0 +
+  const T roll_cmd = feed_forward(gain::kTrimRoll, trim.roll_rad) + (in.reference_acceleration_mps2.y + in.acceleration_preview_mps2.y) / g0 +
                      k(gain::kVelocityY) * (ey + k(gain::kVelocityIntegralY) * s.integral[1] + k(gain::kVelocityLeadY) * day) / g0;
   SticksOf<T>& driven = s.error_command;  // the loops' part of the command
   driven[kLongitudinal] = k(gain::kPitch) * ((pitch_cmd - in.pitch_rad + k(gain::kPitchIntegral) * s.integral[4]) - k(gain::kPitchLead) * in.rates_rad_s.y);

@@ -230,6 +230,10 @@ class TrialLane {
       in.velocity_mps = ToHeadingFrame(heading_ref_, v_W - frame_.PointVelocity_W(t, p_W_, dt_));
       in.reference_velocity_mps = ToHeadingFrame(heading_ref_, frame_pose.R_WS * r.v_S_mps);
       in.reference_acceleration_mps2 = ToHeadingFrame(heading_ref_, frame_pose.R_WS * r.a_S_mps2);
+      if (spec_.pilot_preview_s > 0) {
+        const Vec3d ahead_S = reference_.At(t + spec_.pilot_preview_s).a_S_mps2;
+        in.acceleration_preview_mps2 = ToHeadingFrame(heading_ref_, frame_pose.R_WS * (ahead_S - r.a_S_mps2));
+      }
       in.roll_rad = euler_.x;
       in.pitch_rad = euler_.y;
       in.heading_error_rad = WrapPi(heading_ref_ - euler_.z);

@@ -106,7 +106,7 @@ void CheckManoeuvreStart(const io::JsonObject& o, TrialSpec& s) {
 
 void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
   p.RejectUnknownKeys({"type", "delay_s", "neuromuscular_lag_s", "rate_limits_pct_per_s", "crossover_rad_s", "lead_phase_margin_deg",
-                       "integral_ratio", "attitude_integral_ratio", "remnant"});
+                       "integral_ratio", "attitude_integral_ratio", "remnant", "preview_s"});
   s.pilot = p.Choice("type", {"open-loop", "multi-loop"}) == 0 ? PilotType::kOpenLoop : PilotType::kMultiLoop;
   if (!s.has_manoeuvre) throw InputError(p.FieldWhere("type"), "", "a pilot needs a manoeuvre to fly (add a \"manoeuvre\" object)");
   pilot::HumanOperatorParameters& h = s.human;
@@ -121,6 +121,7 @@ void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
     for (int i = 0; i < rotorcraft::kStickCount; ++i)
       h.rate_limit_pct_per_s[i] = NumberIn(r, rotorcraft::kStickNames[i], h.rate_limit_pct_per_s[i], 0, 10000, true, "must lie in (0, 10000] %/s");
   }
+  s.pilot_preview_s = NumberIn(p, "preview_s", s.pilot_preview_s, 0, 2, false, "must lie in [0, 2] s");
   if (p.Has("remnant")) {
     const io::JsonObject r = p.Object("remnant");
     r.RejectUnknownKeys({"noise_ratio", "window_s"});

@@ -22,8 +22,27 @@ namespace {
 
 const std::string kRoot = DECKWAKE_SOURCE_DIR;
 
+bool SameDesign(const fits::PilotDesignTargets& a, const fits::PilotDesignTargets& b) {
+  return a.crossover_rad_s == b.crossover_rad_s && a.lead_phase_margin_deg == b.lead_phase_margin_deg && a.max_lead_s == b.max_lead_s &&
+         a.integral_ratio == b.integral_ratio && a.attitude_integral_ratio == b.attitude_integral_ratio &&
+         a.human.delay_s == b.human.delay_s && a.human.neuromuscular_lag_s == b.human.neuromuscular_lag_s &&
+         a.human.rate_limit_pct_per_s == b.human.rate_limit_pct_per_s && a.airspeeds_kt == b.airspeeds_kt && a.azimuth_count == b.azimuth_count;
+}
+
 class FlightTrialTest : public testing::ShippedLynxTest {
  protected:
+  // RunTrial for the shipped Lynx. With the default pilot design its gains are synthesised once per
+  // test process and handed to each trial of the test (a synthesis costs about a second, near a
+  // minute under ASan);
+  // that this flies the same bits as a trial synthesising its own is tested below
+  // (SuppliedGainsFlyTheBitsOfTheTrialsOwnSynthesis). Any other design: the trial's own synthesis.
+  TrialResult FlyLynx(const TrialSpec& s, const airwake::AirwakeModel& wake) const {
+    static const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(*aircraft_).schedule;
+    if (!SameDesign(s.pilot_design, fits::PilotDesignTargets{})) return RunTrial(s, wake, *aircraft_);
+    TrialOptions options;
+    options.gains = &gains;
+    return RunTrial(s, wake, *aircraft_, options);
+  }
   TrialSpec Spec(Coupling coupling) const {
     TrialSpec s;
     s.coupling = coupling;
@@ -70,7 +89,7 @@ TEST_F(FlightTrialTest, TrimsInTheLocalMeanWake) {
   s.beta_deg = 13;
   s.start_S_m = {-10, 0, -4.5};
   s.turbulence = false;
-  const TrialResult r = RunTrial(s, wake, *aircraft_);
+  const TrialResult r = FlyLynx(s, wake);
   ASSERT_TRUE(r.trim.converged) << r.trim.failure;
   const double headwind = -r.samples.front().air_B[0].x;
   EXPECT_GT(headwind, 0.0);
@@ -86,9 +105,9 @@ TEST_F(FlightTrialTest, SameSeedSameTrialDifferentSeedDifferentTurbulence) {
   s.beta_deg = 10;
   s.start_S_m = {-15, 0, -8};
   s.seed = 3;
-  const TrialResult a = RunTrial(s, wake, *aircraft_), b = RunTrial(s, wake, *aircraft_);
+  const TrialResult a = FlyLynx(s, wake), b = FlyLynx(s, wake);
   s.seed = 4;
-  const TrialResult c = RunTrial(s, wake, *aircraft_);
+  const TrialResult c = FlyLynx(s, wake);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   EXPECT_EQ(a.samples.back().p_S, b.samples.back().p_S);
   EXPECT_NE(a.samples.back().p_S, c.samples.back().p_S);
@@ -137,7 +156,7 @@ TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryP
   const std::array<Vec3d, 3> end = ExpectPhasesGiveDistinctReproducibleTrials(s, wake, *aircraft_);
   // Correlated phases need the database's correlation model; with one they give a fourth trial.
   s.phase = TurbulencePhase::kCorrelated;
-  EXPECT_THROW(RunTrial(s, wake, *aircraft_), InputError);
+  EXPECT_THROW(FlyLynx(s, wake), InputError);
   airwake::ShipDatabase correlated_db = testing::LoadFilteredTestDatabase(dir.Sub("correlated"));
   for (airwake::Configuration& c : correlated_db.configurations) {
     c.correlation.emplace();
@@ -150,7 +169,7 @@ TEST_F(FlightTrialTest, FilterTurbulenceGivesDistinctReproducibleTrialsForEveryP
   s.phase = TurbulencePhase::kConvected;
   // The same trial with cosines differs (another synthesis of the same spectra).
   s.turbulence_method = turbulence::TurbulenceMethod::kCosines;
-  EXPECT_NE(RunTrial(s, wake, *aircraft_).samples.back().euler_rad, end[2]);
+  EXPECT_NE(FlyLynx(s, wake).samples.back().euler_rad, end[2]);
   // Filters on the shipped database, which has no fits: refused, naming a configuration.
   s.turbulence_method = turbulence::TurbulenceMethod::kFilters;
   const airwake::AirwakeModel unfitted(*db_);
@@ -215,11 +234,11 @@ TEST_F(FlightTrialTest, LynxHoverInTheDefaultWakeHoldsTheSpotWhereOpenLoopLeaves
   TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
   s.wind_kt = 50;
   s.beta_deg = 15;
-  const TrialResult closed = RunTrial(s, wake, *aircraft_);
+  const TrialResult closed = FlyLynx(s, wake);
   ASSERT_EQ(closed.status, TrialStatus::kCompleted) << closed.reason;
   EXPECT_LT(closed.metrics->rms_position_error_m, 1.5);
   s.pilot = PilotType::kOpenLoop;
-  const TrialResult open = RunTrial(s, wake, *aircraft_);
+  const TrialResult open = FlyLynx(s, wake);
   double left = 1e9;
   for (const TrialSample& x : open.samples)
     if (Distance(x.p_S, s.manoeuvre.spot_S_m) > 5.0) {
@@ -241,7 +260,7 @@ TEST_F(FlightTrialTest, LynxApproachInTheDefaultWakeCompletesAndHoldsTheSpot) {
   s.beta_deg = 15;
   const pilot::ReferenceTrajectory reference(s.manoeuvre, s.start_S_m, s.approach_speed_mps);
   s.duration_s = reference.hold_start_s() + 15;
-  const TrialResult r = RunTrial(s, wake, *aircraft_);
+  const TrialResult r = FlyLynx(s, wake);
   ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
   double sum = 0;
   int n = 0;
@@ -262,7 +281,7 @@ TEST_F(FlightTrialTest, StillAirApproachStaysWithinAMetreOfItsReference) {
   TrialSpec s = Approach({-150, 0, -15}, 25);
   s.turbulence = false;
   s.duration_s = 40;
-  const TrialResult r = RunTrial(s, wake, *aircraft_);
+  const TrialResult r = FlyLynx(s, wake);
   ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
   EXPECT_LT(r.metrics->max_position_error_m, 1.0);
 }
@@ -303,7 +322,7 @@ TEST_F(FlightTrialTest, MetricsAreTheirDefinitionsOverEveryStep) {
   s.beta_deg = 10;
   s.duration_s = 20;
   s.start_S_m = s.manoeuvre.spot_S_m + Vec3d{-4, 2, -1};
-  const TrialResult r = RunTrial(s, wake, *aircraft_);
+  const TrialResult r = FlyLynx(s, wake);
   ASSERT_EQ(r.status, TrialStatus::kCompleted);
   ASSERT_EQ(r.samples.size(), 2001u);
   const TrialMetrics& m = *r.metrics;
@@ -355,7 +374,7 @@ TEST_F(FlightTrialTest, TheReferenceFollowsTheDeckOnlyWhenAskedTo) {
   double sway[2] = {0, 0};
   for (int track = 0; track < 2; ++track) {
     s.manoeuvre.track_deck_motion = track == 1;
-    const TrialResult r = RunTrial(s, wake, *aircraft_);
+    const TrialResult r = FlyLynx(s, wake);
     ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
     for (const TrialSample& x : r.samples) sway[track] = std::max(sway[track], std::abs(x.ref_S.y - s.manoeuvre.spot_S_m.y));
   }
@@ -490,7 +509,7 @@ TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   TrialSpec s = Spec(Coupling::kMassPoint);
   s.start_S_m = {-300, 0, -30};
   s.speed_kt = 200;
-  TrialResult r = RunTrial(s, wake, *aircraft_);
+  TrialResult r = FlyLynx(s, wake);
   EXPECT_EQ(r.status, TrialStatus::kNotTrimmed);
   EXPECT_FALSE(r.reason.empty());
   EXPECT_TRUE(r.samples.empty());
@@ -502,7 +521,7 @@ TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   s.climb_deg = -45;
   s.speed_kt = 5;
   s.duration_s = 10;
-  r = RunTrial(s, wake, *aircraft_);
+  r = FlyLynx(s, wake);
   EXPECT_EQ(r.status, TrialStatus::kDeckContact) << r.reason;
   EXPECT_LT(-r.samples.back().p_S.z, aircraft_->cg_height_above_gear_m + 0.1);
   EXPECT_GT(r.samples.back().t_s, 0.1);
@@ -517,7 +536,7 @@ TEST_F(FlightTrialTest, StatusesNameHowATrialEnded) {
   s.manoeuvre.spot_S_m = {-60, 0, -40};
   s.start_S_m = s.manoeuvre.spot_S_m;
   s.duration_s = 12;
-  r = RunTrial(s, wake, *aircraft_);
+  r = FlyLynx(s, wake);
   EXPECT_EQ(r.status, TrialStatus::kDiverged) << r.reason;
   EXPECT_NE(r.reason.find("attitude"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.metrics.has_value());  // metrics up to the divergence
@@ -543,7 +562,7 @@ TEST_F(FlightTrialTest, AStickRestingOnItsStopForTwoSecondsEndsTheTrialSaturated
   // not before).
   const airwake::AirwakeModel wake(*db_);
   const TrialSpec s = StillAirClimbOf40m();
-  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  const TrialResult free = FlyLynx(s, wake);
   ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;  // with the shipped rigging it climbs
   const auto& u = free.trim.controls;
   const double hover_pct = rotorcraft::SticksFromBladeAngles(aircraft_->controls, {u[0], u[1], u[2], u[3]})[pilot::kCollective];
@@ -576,7 +595,7 @@ TEST_F(FlightTrialTest, ARotorDroopAtTheEnginesPowerLimitEndsTheTrialPowerLimite
   // engine at its limit; the last recorded rotor speed is within a step of that.
   const airwake::AirwakeModel wake(*db_);
   const TrialSpec s = StillAirClimbOf40m();
-  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  const TrialResult free = FlyLynx(s, wake);
   ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;  // with the shipped engine it climbs
   rotorcraft::Aircraft weak = *aircraft_;
   weak.engine.max_power_w = 1.01 * free.trim.engine_power_w;
@@ -601,9 +620,9 @@ TEST_F(FlightTrialTest, TheFreeStreamLeavesTheShipsWakeOutEverywhereAndEqualsThe
   s.beta_deg = 15;
   s.duration_s = 10;
   s.turbulence_terms = 32;
-  const TrialResult through_wake = RunTrial(s, wake, *aircraft_);
+  const TrialResult through_wake = FlyLynx(s, wake);
   s.air = AirSource::kFreeStream;
-  const TrialResult free = RunTrial(s, wake, *aircraft_);
+  const TrialResult free = FlyLynx(s, wake);
   ASSERT_EQ(through_wake.status, TrialStatus::kCompleted) << through_wake.reason;
   ASSERT_EQ(free.status, TrialStatus::kCompleted) << free.reason;
   EXPECT_EQ(through_wake.least_measured_domain, airwake::Domain::kMeasured);
@@ -611,9 +630,9 @@ TEST_F(FlightTrialTest, TheFreeStreamLeavesTheShipsWakeOutEverywhereAndEqualsThe
   EXPECT_NE(free.metrics->rms_position_error_m, through_wake.metrics->rms_position_error_m);
   s.manoeuvre.spot_S_m = {-200, 0, -30};
   s.start_S_m = s.manoeuvre.spot_S_m;
-  const TrialResult far_free = RunTrial(s, wake, *aircraft_);
+  const TrialResult far_free = FlyLynx(s, wake);
   s.air = AirSource::kShipWake;
-  const TrialResult far_wake = RunTrial(s, wake, *aircraft_);
+  const TrialResult far_wake = FlyLynx(s, wake);
   ASSERT_EQ(far_free.status, TrialStatus::kCompleted) << far_free.reason;
   EXPECT_EQ(far_wake.least_measured_domain, airwake::Domain::kBoundaryLayerOnly);
   ASSERT_EQ(far_free.samples.size(), far_wake.samples.size());
@@ -633,12 +652,12 @@ TEST_F(FlightTrialTest, ThePilotsRemnantMovesTheSticksReproduciblyAndOnlyWhenAsk
   s.turbulence = false;
   s.duration_s = 30;
   s.start_S_m = s.manoeuvre.spot_S_m + Vec3d{-3, 0, 0};
-  const TrialResult quiet = RunTrial(s, wake, *aircraft_);
+  const TrialResult quiet = FlyLynx(s, wake);
   s.remnant.noise_ratio = pilot::kLevisonNoiseRatio;
-  const TrialResult noisy = RunTrial(s, wake, *aircraft_);
-  const TrialResult again = RunTrial(s, wake, *aircraft_);
+  const TrialResult noisy = FlyLynx(s, wake);
+  const TrialResult again = FlyLynx(s, wake);
   s.trial_id = 1;
-  const TrialResult other = RunTrial(s, wake, *aircraft_);
+  const TrialResult other = FlyLynx(s, wake);
   for (const TrialResult* r : {&quiet, &noisy, &other}) ASSERT_EQ(r->status, TrialStatus::kCompleted) << r->reason;
   for (int i = 0; i < 4; ++i)
     EXPECT_GT(noisy.metrics->rms_control_rate_pct_per_s[i], 1.1 * quiet.metrics->rms_control_rate_pct_per_s[i]) << kAxisNames[i];
@@ -650,6 +669,47 @@ TEST_F(FlightTrialTest, ThePilotsRemnantMovesTheSticksReproduciblyAndOnlyWhenAsk
     differs = differs || noisy.samples[k].sticks_pct != other.samples[k].sticks_pct;
   }
   EXPECT_TRUE(differs);
+}
+
+TEST_F(FlightTrialTest, APursuitPreviewOfTheReferencesAccelerationCutsTheForeAftOvershoot) {
+  // The Lynx repositioned from 3 m aft of a spot 200 m astern of the ship in still air (the hover's
+  // minimum-jerk transfer, no turbulence): without preview the CG runs 0.66 m past the spot (22 % of
+  // the 3 m, measured); with the acceleration fed forward 0.65 s ahead (the pilot's delay, lag and
+  // attitude response time: docs/pilot_model.md, "Preview") it runs past by less than half that.
+  const airwake::AirwakeModel wake(*db_);
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.turbulence = false;
+  s.duration_s = 30;
+  s.manoeuvre.spot_S_m = {-200, 0, -30};
+  s.start_S_m = s.manoeuvre.spot_S_m + Vec3d{-3, 0, 0};
+  auto overshoot = [&](double preview_s) {
+    s.pilot_preview_s = preview_s;
+    const TrialResult r = FlyLynx(s, wake);
+    EXPECT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
+    double beyond = 0;
+    for (const TrialSample& k : r.samples) beyond = std::max(beyond, k.p_S.x - s.manoeuvre.spot_S_m.x);
+    return beyond;
+  };
+  const double without = overshoot(0), with = overshoot(0.65);
+  EXPECT_GT(without, 0.45);
+  EXPECT_LT(with, 0.5 * without) << without << " m without preview";
+}
+
+TEST_F(FlightTrialTest, SuppliedGainsFlyTheBitsOfTheTrialsOwnSynthesis) {
+  // What FlyLynx relies on: a piloted trial given the schedule synthesised for its aircraft and
+  // design flies exactly what it flies synthesising that schedule itself.
+  const airwake::AirwakeModel wake(*db_);
+  TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  s.wind_kt = 35;
+  s.beta_deg = -20;
+  s.duration_s = 5;
+  s.turbulence_terms = 16;
+  const TrialResult own = RunTrial(s, wake, *aircraft_), supplied = FlyLynx(s, wake);
+  ASSERT_EQ(own.samples.size(), supplied.samples.size());
+  for (std::size_t k = 0; k < own.samples.size(); ++k) {
+    ASSERT_EQ(own.samples[k].p_S, supplied.samples[k].p_S) << k;
+    ASSERT_EQ(own.samples[k].sticks_pct, supplied.samples[k].sticks_pct) << k;
+  }
 }
 
 }  // namespace

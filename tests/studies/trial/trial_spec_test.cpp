@@ -167,7 +167,7 @@ TEST(TrialSpec, TheFreeStreamTheRemnantAndPerLoopDesignOverridesLoad) {
   testing::WriteFile(dir.Sub("t.json"), R"({"format": "deckwake-trial", "ship_database": "db", "aircraft": "a.json", "wind_kt": 25,
     "beta_deg": 0, "coupling": "mass-point", "air": "free-stream", "manoeuvre": {"type": "hover"},
     "pilot": {"type": "multi-loop", "remnant": {"window_s": 8}, "lead_phase_margin_deg": {"heading": 60},
-              "integral_ratio": 0.05, "attitude_integral_ratio": 0.2},
+              "integral_ratio": 0.05, "attitude_integral_ratio": 0.2, "preview_s": 0.6},
     "duration_s": 5, "time_step_s": 0.01})");
   const TrialSpec t = LoadTrialSpec(dir.Sub("t.json"));
   EXPECT_EQ(t.air, AirSource::kFreeStream);
@@ -180,6 +180,7 @@ TEST(TrialSpec, TheFreeStreamTheRemnantAndPerLoopDesignOverridesLoad) {
         << fits::kPilotLoopNames[k];
   EXPECT_EQ(t.pilot_design.integral_ratio, 0.05);
   EXPECT_EQ(t.pilot_design.attitude_integral_ratio, 0.2);
+  EXPECT_EQ(t.pilot_preview_s, 0.6);
 }
 
 TEST(TrialSpec, RejectsBadManoeuvresAndPilots) {
@@ -223,6 +224,7 @@ TEST(TrialSpec, RejectsBadManoeuvresAndPilots) {
       {R"("delay_s": 0.15)", R"("delay_s": 0.15, "remnant": {"window_s": -1})", "/pilot/remnant/window_s"},
       {R"("delay_s": 0.15)", R"("delay_s": 0.15, "remnant": {"ratio": 0.01})", "ratio"},
       {R"("coupling": "mass-point")", R"("coupling": "mass-point", "air": "none")", "/air"},
+      {R"("delay_s": 0.15)", R"("delay_s": 0.15, "preview_s": 3)", "/pilot/preview_s"},
   };
   for (const Case& c : cases) ExpectRefused(dir, good, c.from, c.to, c.needle);
   // A hover starts at rest; a pilot needs a manoeuvre.
