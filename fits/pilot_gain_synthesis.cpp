@@ -118,9 +118,10 @@ double DampingSensitivity(const LinearPilotPlant& plant, const PilotDesignTarget
 void DesignAtPoint(const PilotDesignTargets& targets, PilotDesignPoint& point) {
   point.crossover_rad_s = targets.crossover_rad_s;
   point.stable = false;
+  const PlantScan scan = ScanPlant(point.plant);
   for (int regression = 0; regression <= kMaxRegressions; ++regression) {
     point.gains = SolveLoopGains(point.plant, targets, point.crossover_rad_s, &point.sweeps);
-    point.loops = MeasureLoops(point.plant, point.gains, targets.human);
+    point.loops = MeasureLoops(point.plant, scan, point.gains, targets.human);
     const std::vector<std::complex<double>> eigenvalues = ClosedLoopEigenvalues(point.plant, point.gains, targets.human);
     point.unstable_modes = UnstableCount(eigenvalues);
     int regress = -1;
@@ -200,11 +201,13 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
   // Point 0 the hover, then ray r's speed s (s = 1 ..) at 1 + r per_ray + (s - 1).
   PilotDesign design;
   design.points.resize(1 + rays * per_ray);
+  for (std::size_t n = 0; n < design.points.size(); ++n) {
+    PilotDesignPoint& point = design.points[n];
+    point.airspeed_mps = units::KnotsToMps(n == 0 ? 0.0 : speeds_kt[1 + (n - 1) % per_ray]);
+    point.azimuth_deg = n == 0 ? 0.0 : 360.0 * static_cast<double>((n - 1) / per_ray) / static_cast<double>(rays);
+  }
   auto design_point = [&](std::size_t n) {
     PilotDesignPoint& point = design.points[n];
-    const double speed_kt = n == 0 ? 0.0 : speeds_kt[1 + (n - 1) % per_ray];
-    point.azimuth_deg = n == 0 ? 0.0 : 360.0 * static_cast<double>((n - 1) / per_ray) / static_cast<double>(rays);
-    point.airspeed_mps = units::KnotsToMps(speed_kt);
     FlightCondition c;
     c.forward_speed_mps = point.airspeed_mps * std::cos(units::DegToRad(point.azimuth_deg));
     c.sideways_speed_mps = point.airspeed_mps * std::sin(units::DegToRad(point.azimuth_deg));

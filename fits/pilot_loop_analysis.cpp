@@ -141,16 +141,29 @@ std::complex<double> LoopTransfer(const LinearPilotPlant& plant, const PilotGain
   return LoopTransfer(PlantResponse(plant, w), gains, human, loop, w);
 }
 
-std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant& plant, const PilotGainPoint& gains,
-                                                          const pilot::HumanOperatorParameters& human) {
+PlantScan ScanPlant(const LinearPilotPlant& plant) {
   constexpr int kPoints = 400;
   const double lo = std::log(0.01), hi = std::log(50.0);
-  std::vector<double> log_w(kPoints);
-  std::vector<Eigen::MatrixXcd> response(kPoints);
+  PlantScan scan;
+  scan.log_w.resize(kPoints);
+  scan.response.resize(kPoints);
   for (int i = 0; i < kPoints; ++i) {
-    log_w[i] = lo + (hi - lo) * i / (kPoints - 1);
-    response[i] = PlantResponse(plant, std::exp(log_w[i]));
+    scan.log_w[i] = lo + (hi - lo) * i / (kPoints - 1);
+    scan.response[i] = PlantResponse(plant, std::exp(scan.log_w[i]));
   }
+  return scan;
+}
+
+std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant& plant, const PilotGainPoint& gains,
+                                                          const pilot::HumanOperatorParameters& human) {
+  return MeasureLoops(plant, ScanPlant(plant), gains, human);
+}
+
+std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant& plant, const PlantScan& scan, const PilotGainPoint& gains,
+                                                          const pilot::HumanOperatorParameters& human) {
+  const std::vector<double>& log_w = scan.log_w;
+  const std::vector<Eigen::MatrixXcd>& response = scan.response;
+  const int kPoints = static_cast<int>(log_w.size());
   std::array<LoopMeasurement, kPilotLoopCount> out;
   for (int k = 0; k < kPilotLoopCount; ++k) {
     const PilotLoop loop = static_cast<PilotLoop>(k);

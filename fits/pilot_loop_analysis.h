@@ -73,8 +73,18 @@ struct LoopMeasurement {
   std::vector<double> falling_rad_s;  ///< [rad/s] every frequency where |L| falls through 1, ascending
   double worst_phase_margin_deg = 0;  ///< the smallest phase margin over every crossing
 };
+/// The plant's response at MeasureLoops' scan frequencies (0.01..50 rad/s, 400 log-spaced points):
+/// fixed for a plant, so a design that measures its loops again after each regression computes it once.
+struct PlantScan {
+  std::vector<double> log_w;                 ///< [log(rad/s)]
+  std::vector<Eigen::MatrixXcd> response;    ///< PlantResponse at each
+};
+PlantScan ScanPlant(const LinearPilotPlant& plant);
+
 /// Every loop's crossover and phase margins: a scan of 0.01..50 rad/s (400 log-spaced points), each
-/// crossing then bisected to 1e-6 relative in frequency.
+/// crossing then bisected to 1e-6 relative in frequency. `scan` is ScanPlant(plant).
+std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant& plant, const PlantScan& scan, const PilotGainPoint& gains,
+                                                          const pilot::HumanOperatorParameters& human);
 std::array<LoopMeasurement, kPilotLoopCount> MeasureLoops(const LinearPilotPlant& plant, const PilotGainPoint& gains,
                                                           const pilot::HumanOperatorParameters& human);
 
