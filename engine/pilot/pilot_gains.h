@@ -62,8 +62,9 @@ enum : int {
 /// point, 0, is the hover, the same values on every ray. Values are bilinear in (speed, azimuth),
 /// periodic in azimuth and held beyond the last speed, so no value jumps anywhere; below the second
 /// speed point the azimuth's weight fades with the speed to none in hover (the blend where the
-/// direction is undefined). A ray that stops trimming before the last speed holds its last trimmed
-/// point's values out to the end (fits/pilot_gain_synthesis.h). One ray: a schedule on speed alone.
+/// direction is undefined). A ray that ends before the last speed (no trim, or no accepted design)
+/// holds its last designed point's values out to the end (fits/pilot_gain_synthesis.h). One ray: a
+/// schedule on speed alone.
 struct PilotGainSchedule {
   std::vector<double> airspeed_mps;  ///< [m/s] ascending speed points, the first 0 (hover)
   int azimuth_count = 1;             ///< rays at azimuths 360 deg x r / azimuth_count, r = 0 .. count - 1
