@@ -204,7 +204,7 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
   for (std::size_t n = 0; n < design.points.size(); ++n) {
     PilotDesignPoint& point = design.points[n];
     point.airspeed_mps = units::KnotsToMps(n == 0 ? 0.0 : speeds_kt[1 + (n - 1) % per_ray]);
-    point.azimuth_deg = n == 0 ? 0.0 : 360.0 * static_cast<double>((n - 1) / per_ray) / static_cast<double>(rays);
+    point.azimuth_deg = n == 0 ? 0.0 : pilot::RayAzimuthDeg(static_cast<int>((n - 1) / per_ray), targets.azimuth_count);
   }
   auto design_point = [&](std::size_t n) {
     PilotDesignPoint& point = design.points[n];

@@ -52,7 +52,7 @@ struct PilotDesignPoint {
   double airspeed_mps = 0;
   double azimuth_deg = 0;  ///< [deg] direction of flight through the air, from the nose toward the right
   bool stable = false;     ///< trimmed, with a stable accepted design
-  bool in_schedule = false;  ///< its gains are the schedule's at this point (a ray ends at its first untrimmed speed)
+  bool in_schedule = false;  ///< its gains are the schedule's here (a ray ends at its first point without a trim or an accepted design)
   std::string failure;     ///< why the point was left out
   LinearPilotPlant plant;
   std::array<double, kPilotLoopCount> crossover_rad_s{};  ///< the design's crossovers (the targets, or regressed)

@@ -72,6 +72,9 @@ struct PilotGainSchedule {
   std::array<std::vector<double>, gain::kCount> values;
 };
 
+/// [deg] The azimuth of ray `ray` of a schedule with `azimuth_count` rays (from the nose toward the right).
+inline double RayAzimuthDeg(int ray, int azimuth_count) { return 360.0 * ray / azimuth_count; }
+
 /// The schedule at one relative wind: the cell is found once (per lane for packs) and serves every
 /// value looked up; the interpolation carries the derivative for differentiable scalars. Holds a
 /// reference to the schedule; use it while the schedule lives.

@@ -50,7 +50,7 @@ int RunPilot(const PilotOptions& o) {
   j["targets"] = t;
   nlohmann::ordered_json axes;
   for (double v : design.schedule.airspeed_mps) axes["airspeed_kt"].push_back(units::MpsToKnots(v));
-  for (int r = 0; r < design.schedule.azimuth_count; ++r) axes["azimuth_deg"].push_back(360.0 * r / design.schedule.azimuth_count);
+  for (int r = 0; r < design.schedule.azimuth_count; ++r) axes["azimuth_deg"].push_back(pilot::RayAzimuthDeg(r, design.schedule.azimuth_count));
   j["schedule_axes"] = axes;
   for (const fits::PilotDesignPoint& p : design.points) {
     nlohmann::ordered_json q;
