@@ -16,4 +16,10 @@ ComplexVector9 LuSolve(const ComplexMatrix9& m, const ComplexVector9& b) { retur
 
 ComplexMatrix9 LuInverse(const ComplexMatrix9& m) { return m.partialPivLu().inverse(); }
 
+Eigen::MatrixXd FullPivLuSolve(const Eigen::MatrixXd& m, const Eigen::MatrixXd& b, int* rank) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(m);
+  *rank = static_cast<int>(lu.rank());
+  return lu.solve(b);
+}
+
 }  // namespace deckwake::fits

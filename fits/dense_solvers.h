@@ -30,4 +30,7 @@ using ComplexVector9 = Eigen::Matrix<std::complex<double>, 9, 1>;
 ComplexVector9 LuSolve(const ComplexMatrix9& m, const ComplexVector9& b);
 ComplexMatrix9 LuInverse(const ComplexMatrix9& m);
 
+/// x with m x = b for a square real `m`, by LU with full pivoting; `rank` receives m's numerical rank.
+Eigen::MatrixXd FullPivLuSolve(const Eigen::MatrixXd& m, const Eigen::MatrixXd& b, int* rank);
+
 }  // namespace deckwake::fits

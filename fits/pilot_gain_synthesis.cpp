@@ -290,6 +290,9 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
     const std::array<double, rotorcraft::kStickCount> sticks =
         rotorcraft::SticksFromBladeAngles(aircraft.controls, {trim.controls[0], trim.controls[1], trim.controls[2], trim.controls[3]});
     for (int i = 0; i < rotorcraft::kStickCount; ++i) point.gains[kTrimStickLateral + i] = sticks[i];
+    const AccelerationSensitivity per_acceleration = AcceleratedTrimSensitivity(point.plant);
+    for (int o = 0; o < per_acceleration.rows(); ++o)
+      for (int a = 0; a < 3; ++a) point.gains[AccelerationFeedForward(o, a)] = per_acceleration(o, a);
   };
   const ForkJoinEdges edges;
   tbb::parallel_for(std::size_t{0}, design.points.size(), edges.Task(design_point));
@@ -312,7 +315,8 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
   for (double v : speeds_kt) g.airspeed_mps.push_back(units::KnotsToMps(v));
   g.azimuth_count = targets.azimuth_count;
   for (std::vector<double>& v : g.values) v.resize(rays * speeds_kt.size());
-  static_assert(kTrimPitch + 2 + rotorcraft::kStickCount == kCount, "the feed-forward trims are the schedule's last values");
+  static_assert(kTrimPitch + 2 + rotorcraft::kStickCount == kAccelerationFeedForward && AccelerationFeedForward(kAccelerationStick + rotorcraft::kStickCount - 1, 2) + 1 == kCount,
+                "the feed-forward values (trims, then the acceleration feed-forward) are the schedule's last");
   for (std::size_t r = 0; r < rays; ++r) {
     const PilotDesignPoint* held = &hover;     // the gains' source
     const PilotDesignPoint* trimmed = &hover;  // the feed-forward trims' source

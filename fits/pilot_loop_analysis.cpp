@@ -140,6 +140,34 @@ PlantResponseMatrix PlantResponse(const LinearPilotPlant& plant, double w) {
   return plant.hessenberg_C.cast<Complex>().lazyProduct(Y);
 }
 
+AccelerationSensitivity AcceleratedTrimSensitivity(const LinearPilotPlant& plant) {
+  // Unknowns: the 20 linear states' changes and the 4 sticks'. Equations (24): the CG velocity in W
+  // unchanged (3; the plant's position rows), its acceleration in W the unit one (3; R_WB times the
+  // body-velocity rows, rates and Euler rates being zero), no angular acceleration (3), no body rates
+  // (3), the heading held (1), every rotor state in equilibrium (11).
+  constexpr int n = kLinearStates + rotorcraft::kStickCount;
+  static_assert(n == 24);
+  Eigen::MatrixXd dynamics(kLinearStates, n);  // [A | B] of the linear states
+  dynamics << plant.A.topLeftCorner(kLinearStates, kLinearStates), plant.B.topRows(kLinearStates);
+  const Eigen::Matrix3d R_WB = plant.A.block(kLinearStates, 0, 3, 3);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n), rhs = Eigen::MatrixXd::Zero(n, 3);
+  m.topLeftCorner(3, kLinearStates) = plant.A.block(kLinearStates, 0, 3, kLinearStates);
+  m.block(3, 0, 3, n) = R_WB * dynamics.topRows(3);
+  rhs.block(3, 0, 3, 3).setIdentity();
+  m.block(6, 0, 3, n) = dynamics.middleRows(3, 3);
+  for (int i = 0; i < 3; ++i) m(9 + i, 3 + i) = 1;  // p, q, r
+  m(12, 8) = 1;                                     // psi
+  m.bottomRows(kLinearStates - 9) = dynamics.bottomRows(kLinearStates - 9);
+  int rank = 0;
+  const Eigen::MatrixXd x = FullPivLuSolve(m, rhs, &rank);
+  DECKWAKE_DEMAND(rank == n);
+  AccelerationSensitivity s;
+  s.row(0) = x.row(6);  // phi
+  s.row(1) = x.row(7);  // theta
+  s.bottomRows(rotorcraft::kStickCount) = x.bottomRows(rotorcraft::kStickCount);
+  return s;
+}
+
 namespace {
 
 using LoopMatrix = ComplexMatrix9;

@@ -64,6 +64,17 @@ LinearPilotPlant MakeLinearPilotPlant(const rotorcraft::Aircraft& aircraft, cons
 using PlantResponseMatrix = Eigen::Matrix<std::complex<double>, kPlantOutputCount, rotorcraft::kStickCount>;
 PlantResponseMatrix PlantResponse(const LinearPilotPlant& plant, double omega_rad_s);
 
+/// The quasi-steady accelerated trim (docs/pilot_model.md, "Acceleration feed-forward"): the change of
+/// roll and pitch attitude [rad] and of the sticks [%] that holds a constant acceleration of the CG
+/// [m/s^2] along x, y, z of the trim heading's frame W, starting from the trim: body rates zero, the
+/// rotor states in equilibrium, the heading held and the CG's velocity in W its trim value at that
+/// instant (Padfield ch. 4's trim equations with an inertial acceleration on the right-hand side). For
+/// a rigid body in hover it is pitch = -a_x / g, roll = a_y / g; at speed the aircraft's own
+/// aerodynamics (the angle of attack an attitude change makes, the force each stick gives) move it
+/// from there. Rows: roll, pitch, then the sticks in kStickNames order; columns a_x, a_y, a_z.
+using AccelerationSensitivity = Eigen::Matrix<double, 2 + rotorcraft::kStickCount, 3>;
+AccelerationSensitivity AcceleratedTrimSensitivity(const LinearPilotPlant& plant);
+
 /// L(j w) of `loop`, broken at its output, every other loop closed; `response` is PlantResponse at w.
 std::complex<double> LoopTransfer(const PlantResponseMatrix& response, const PilotGainPoint& gains,
                                   const pilot::HumanOperatorParameters& human, PilotLoop loop, double omega_rad_s);

@@ -57,6 +57,9 @@ struct PilotState {
   /// [m], [m], [m], [rad s] x 3: the x and y velocity, vertical-speed, heading, pitch and roll error integrals
   T integral[6] = {T(0), T(0), T(0), T(0), T(0), T(0)};
   Vec3<T> previous_velocity_mps;  ///< [m/s] last step's velocity_mps: the perceived acceleration is its backward difference
+  /// [rad] last step's feed-forward part of the pitch and roll commands: its backward difference is
+  /// the commanded attitude rate the attitude loops' lead acts on
+  T previous_pitch_feed_forward_rad{}, previous_roll_feed_forward_rad{};
   SticksOf<T> error_command{};    ///< [%] the last command less its feed-forward: each loop's error times its gain (the remnant's signal)
   bool started = false;
   HumanOperatorState<T> human;
@@ -91,23 +94,39 @@ SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, cons
   // Perceived acceleration (backward difference over the step; none at the first step).
   const Vec3<T> acceleration = s.started ? T(1.0 / dt_s) * (in.velocity_mps - s.previous_velocity_mps) : Vec3<T>{};
   s.previous_velocity_mps = in.velocity_mps;
-  s.started = true;
   const T dax = in.reference_acceleration_mps2.x - acceleration.x, day = in.reference_acceleration_mps2.y - acceleration.y;
-  // Attitude commands: nose down accelerates forward, right wing down to the right.
-  const T pitch_cmd = feed_forward(gain::kTrimPitch, trim.pitch_rad) - (in.reference_acceleration_mps2.x + in.acceleration_preview_mps2.x) / g0 +
-                      k(gain::kVelocityX) * (ex + k(gain::kVelocityIntegralX) * s.integral[0] + k(gain::kVelocityLeadX) * dax) / g0;
-  const T roll_cmd = feed_forward(gain::kTrimRoll, trim.roll_rad) + (in.reference_acceleration_mps2.y + in.acceleration_preview_mps2.y) / g0 +
-                     k(gain::kVelocityY) * (ey + k(gain::kVelocityIntegralY) * s.integral[1] + k(gain::kVelocityLeadY) * day) / g0;
+  // The reference's acceleration (led by the preview) through the accelerated trim: the attitude and
+  // sticks that hold it (pilot_gains.h; nose down accelerates forward, right wing down to the right).
+  const Vec3<T> led = in.reference_acceleration_mps2 + in.acceleration_preview_mps2;
+  auto for_acceleration = [&](int output) {
+    return k(gain::AccelerationFeedForward(output, 0)) * led.x + k(gain::AccelerationFeedForward(output, 1)) * led.y +
+           k(gain::AccelerationFeedForward(output, 2)) * led.z;
+  };
+  // Attitude commands: the feed-forward (trim and acceleration), then the velocity loops' part.
+  const T pitch_ff = feed_forward(gain::kTrimPitch, trim.pitch_rad) + for_acceleration(gain::kAccelerationPitch);
+  const T roll_ff = feed_forward(gain::kTrimRoll, trim.roll_rad) + for_acceleration(gain::kAccelerationRoll);
+  const T pitch_cmd = pitch_ff + k(gain::kVelocityX) * (ex + k(gain::kVelocityIntegralX) * s.integral[0] + k(gain::kVelocityLeadX) * dax) / g0;
+  const T roll_cmd = roll_ff + k(gain::kVelocityY) * (ey + k(gain::kVelocityIntegralY) * s.integral[1] + k(gain::kVelocityLeadY) * day) / g0;
+  // The attitude loops' lead acts on the rate error: the feed-forward's rate (its backward difference;
+  // the reference is C2, so it is smooth) less the body rate. With the lead on the body rate alone an
+  // attitude would follow its commands through a lag of the lead's time constant (1.7 s for the
+  // UH-60A in hover); the velocity loops' part is left out of the rate, as a pilot leads the attitude
+  // the manoeuvre asks for, not his own corrections (docs/pilot_model.md, "Feed-forward").
+  const T pitch_ff_rate = s.started ? T(1.0 / dt_s) * (pitch_ff - s.previous_pitch_feed_forward_rad) : T(0);
+  const T roll_ff_rate = s.started ? T(1.0 / dt_s) * (roll_ff - s.previous_roll_feed_forward_rad) : T(0);
+  s.previous_pitch_feed_forward_rad = pitch_ff;
+  s.previous_roll_feed_forward_rad = roll_ff;
+  s.started = true;
   SticksOf<T>& driven = s.error_command;  // the loops' part of the command
-  driven[kLongitudinal] = k(gain::kPitch) * ((pitch_cmd - in.pitch_rad + k(gain::kPitchIntegral) * s.integral[4]) - k(gain::kPitchLead) * in.rates_rad_s.y);
-  driven[kLateral] = k(gain::kRoll) * ((roll_cmd - in.roll_rad + k(gain::kRollIntegral) * s.integral[5]) - k(gain::kRollLead) * in.rates_rad_s.x);
+  driven[kLongitudinal] =
+      k(gain::kPitch) * ((pitch_cmd - in.pitch_rad + k(gain::kPitchIntegral) * s.integral[4]) + k(gain::kPitchLead) * (pitch_ff_rate - in.rates_rad_s.y));
+  driven[kLateral] =
+      k(gain::kRoll) * ((roll_cmd - in.roll_rad + k(gain::kRollIntegral) * s.integral[5]) + k(gain::kRollLead) * (roll_ff_rate - in.rates_rad_s.x));
   driven[kCollective] = k(gain::kVerticalSpeed) * (ez + k(gain::kVerticalSpeedIntegral) * s.integral[2]);
   driven[kPedal] = k(gain::kHeading) * ((in.heading_error_rad + k(gain::kHeadingIntegral) * s.integral[3]) - k(gain::kHeadingLead) * in.rates_rad_s.z);
   SticksOf<T> c;
-  c[kLongitudinal] = feed_forward(gain::kTrimStickLongitudinal, trim.sticks_pct[kLongitudinal]) + driven[kLongitudinal];
-  c[kLateral] = feed_forward(gain::kTrimStickLateral, trim.sticks_pct[kLateral]) + driven[kLateral];
-  c[kCollective] = feed_forward(gain::kTrimStickCollective, trim.sticks_pct[kCollective]) + driven[kCollective];
-  c[kPedal] = feed_forward(gain::kTrimStickPedal, trim.sticks_pct[kPedal]) + driven[kPedal];
+  for (int i = 0; i < rotorcraft::kStickCount; ++i)
+    c[i] = feed_forward(gain::kTrimStickLateral + i, trim.sticks_pct[i]) + for_acceleration(gain::kAccelerationStick + i) + driven[i];
   // Integrators, frozen while their stick rests on a stop.
   const T errors[6] = {ex, ey, ez, in.heading_error_rad, pitch_cmd - in.pitch_rad, roll_cmd - in.roll_rad};
   const int axis_stick[6] = {kLongitudinal, kLateral, kCollective, kPedal, kLongitudinal, kLateral};

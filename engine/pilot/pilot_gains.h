@@ -51,8 +51,18 @@ enum : int {
   kTrimStickLongitudinal,
   kTrimStickCollective,
   kTrimStickPedal,
-  kCount
+  /// The acceleration feed-forward: the accelerated trim's change of roll and pitch attitude [rad] and
+  /// of the sticks [%, kStickNames order] per m/s^2 of the CG's acceleration along x, y and z of the
+  /// heading frame (fits/pilot_loop_analysis.h, AcceleratedTrimSensitivity), 6 outputs x 3 axes: the
+  /// value for output o and axis a is at AccelerationFeedForward(o, a).
+  kAccelerationFeedForward,
+  kCount = kAccelerationFeedForward + 18
 };
+/// The acceleration feed-forward's outputs.
+inline constexpr int kAccelerationRoll = 0, kAccelerationPitch = 1, kAccelerationStick = 2;
+/// Index of the feed-forward of `output` (kAccelerationRoll, kAccelerationPitch, or kAccelerationStick
+/// plus a stick) per unit acceleration along `axis` (0 x, 1 y, 2 z).
+constexpr int AccelerationFeedForward(int output, int axis) { return kAccelerationFeedForward + 3 * output + axis; }
 }  // namespace gain
 
 /// The gains over the relative wind a deck pilot meets (docs/pilot_model.md, "Gain schedule"): the

@@ -26,7 +26,13 @@ constexpr const char* kGainNames[] = {
     "pitch_integral_per_s", "position_y_per_s", "velocity_y_per_s", "velocity_integral_y_per_s", "velocity_lead_y_s", "roll_pct_per_rad",
     "roll_lead_s", "roll_integral_per_s", "position_z_per_s", "vertical_speed_pct_per_mps", "vertical_speed_integral_per_s",
     "heading_pct_per_rad", "heading_lead_s", "heading_integral_per_s", "trim_pitch_rad", "trim_roll_rad", "trim_stick_lateral_pct",
-    "trim_stick_longitudinal_pct", "trim_stick_collective_pct", "trim_stick_pedal_pct"};
+    "trim_stick_longitudinal_pct", "trim_stick_collective_pct", "trim_stick_pedal_pct",
+    // The acceleration feed-forward, output by output, per m/s^2 along x, y, z.
+    "roll_rad_per_ax_mps2", "roll_rad_per_ay_mps2", "roll_rad_per_az_mps2", "pitch_rad_per_ax_mps2", "pitch_rad_per_ay_mps2",
+    "pitch_rad_per_az_mps2", "stick_lateral_pct_per_ax_mps2", "stick_lateral_pct_per_ay_mps2", "stick_lateral_pct_per_az_mps2",
+    "stick_longitudinal_pct_per_ax_mps2", "stick_longitudinal_pct_per_ay_mps2", "stick_longitudinal_pct_per_az_mps2",
+    "stick_collective_pct_per_ax_mps2", "stick_collective_pct_per_ay_mps2", "stick_collective_pct_per_az_mps2",
+    "stick_pedal_pct_per_ax_mps2", "stick_pedal_pct_per_ay_mps2", "stick_pedal_pct_per_az_mps2"};
 
 static_assert(std::size(kGainNames) == pilot::gain::kCount, "one name per scheduled value");
 

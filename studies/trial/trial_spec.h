@@ -60,8 +60,8 @@ struct TrialSpec {
   pilot::HumanOperatorParameters human;  ///< the pilot's delay, lag and rate limits
   pilot::RemnantParameters remnant;      ///< the pilot's remnant (off unless the file asks for it)
   /// [s] pursuit preview of the reference's acceleration (multi_loop_pilot.h): by default the pilot's
-  /// response time to an attitude command, delay + lag + 1 / attitude crossover (docs/pilot_model.md, "Preview")
-  double pilot_preview_s = 0.65;
+  /// own delay plus neuromuscular lag (0.15 + 0.1 s unless the file sets them; docs/pilot_model.md, "Preview")
+  double pilot_preview_s = pilot::HumanOperatorParameters{}.delay_s + pilot::HumanOperatorParameters{}.neuromuscular_lag_s;
   fits::PilotDesignTargets pilot_design; ///< the gain synthesis' targets (defaults, or the file's overrides)
   double duration_s = 10, time_step_s = 0.01;
   std::size_t output_every = 1;     ///< write every n-th step

@@ -1,5 +1,6 @@
 // Tests engine/pilot/multi_loop_pilot.h: at the trim with no error the pilot holds the trim sticks;
-// each loop pushes its stick the way its gain's sign says; the integrators stop at a stop
+// each loop pushes its stick the way its gain's sign says; the reference's acceleration moves the
+// attitude commands and sticks by the acceleration feed-forward, the attitude leads on its rate; the integrators stop at a stop
 // (anti-windup); four lanes of a pack fly four pilots bit for bit like doubles; a step allocates
 // nothing.
 #include "engine/pilot/multi_loop_pilot.h"
@@ -19,7 +20,9 @@ PilotGainSchedule Schedule() {
   PilotGainSchedule g;
   g.airspeed_mps = {0.0, 20.0};
   const double v0[gain::kCount] = {0.26, -0.40, 0.06, 0.05, 47.0, 0.74, 0.9, 0.25, 0.49, 0.06, 0.02, 72.0, 0.22, 0.9, 0.5, -5.0, 0.15,
-                                   -33.0, 0.77, 0.15, 0.07, -0.05, 48.8, 49.5, 62.8, 40.9};
+                                   -33.0, 0.77, 0.15, 0.07, -0.05, 48.8, 49.5, 62.8, 40.9,
+                                   // acceleration feed-forward per m/s^2 along x, y, z: roll, pitch, then the four sticks
+                                   0.0, 0.102, 0.0, -0.102, 0.0, 0.0, 0.1, 0.2, 0.0, 0.3, 0.0, 0.0, 1.7, 0.0, -4.0, -0.6, 0.1, 0.0};
   for (int i = 0; i < gain::kCount; ++i) g.values[i] = {v0[i], 1.3 * v0[i]};
   return g;
 }
@@ -78,6 +81,41 @@ TEST(MultiLoopPilot, EachLoopMovesItsStickWithItsGainsSign) {
   // Roll rate: the lead term, -Kphi Tlead p.
   const SticksOf<double> rolling = command([](PilotInput<double>& in) { in.rates_rad_s.x = 0.2; });
   EXPECT_NEAR(rolling[kLateral] - trim.sticks_pct[kLateral], -g.values[gain::kRoll][0] * g.values[gain::kRollLead][0] * 0.2, 1e-12);
+}
+
+TEST(MultiLoopPilot, TheReferencesAccelerationMovesTheAttitudesAndSticksByTheAcceleratedTrim) {
+  const PilotGainSchedule g = Schedule();
+  const PilotTrim trim = Trim();
+  // Two steps: at rest, then the reference accelerating (the second step has the feed-forward's rate).
+  PilotState<double> s;
+  ResetPilot(trim, s);
+  PilotInput<double> in = AtTrim<double>(trim);
+  PilotCommand(g, trim, in, s, 0.01);
+  in.reference_acceleration_mps2 = {-0.8, 0.3, 0.0};
+  in.acceleration_preview_mps2 = {-0.1, 0.0, 0.2};
+  const SticksOf<double> c = PilotCommand(g, trim, in, s, 0.01);
+  const Vec3d led{-0.9, 0.3, 0.2};  // the reference's acceleration plus the preview
+  auto per = [&](int output) {
+    return g.values[gain::AccelerationFeedForward(output, 0)][0] * led.x + g.values[gain::AccelerationFeedForward(output, 1)][0] * led.y +
+           g.values[gain::AccelerationFeedForward(output, 2)][0] * led.z;
+  };
+  // The velocity loops see the acceleration error through their lead (the perceived acceleration is
+  // zero); the attitude loops see the feed-forward's attitude change and its rate over the step.
+  const double g0 = rotorcraft::kGravity_mps2;
+  const double pitch_ff = per(gain::kAccelerationPitch), roll_ff = per(gain::kAccelerationRoll);
+  const double pitch_cmd = pitch_ff + g.values[gain::kVelocityX][0] * g.values[gain::kVelocityLeadX][0] * -0.8 / g0;
+  const double roll_cmd = roll_ff + g.values[gain::kVelocityY][0] * g.values[gain::kVelocityLeadY][0] * 0.3 / g0;
+  // (The integrators advance after the command: still zero here.)
+  EXPECT_NEAR(c[kLongitudinal] - trim.sticks_pct[kLongitudinal] - per(gain::kAccelerationStick + kLongitudinal),
+              g.values[gain::kPitch][0] * (pitch_cmd + g.values[gain::kPitchLead][0] * pitch_ff / 0.01),
+              1e-9);
+  EXPECT_NEAR(c[kLateral] - trim.sticks_pct[kLateral] - per(gain::kAccelerationStick + kLateral),
+              g.values[gain::kRoll][0] * (roll_cmd + g.values[gain::kRollLead][0] * roll_ff / 0.01),
+              1e-9);
+  // The collective and pedal: the feed-forward alone (no vertical or heading error).
+  EXPECT_NEAR(c[kCollective] - trim.sticks_pct[kCollective], per(gain::kAccelerationStick + kCollective), 1e-12);
+  EXPECT_NEAR(c[kPedal] - trim.sticks_pct[kPedal], per(gain::kAccelerationStick + kPedal), 1e-12);
+  EXPECT_LT(per(gain::kAccelerationStick + kCollective), 0.0);  // decelerating and sinking: less collective
 }
 
 TEST(MultiLoopPilot, IntegratorsStopWhileTheirStickRestsOnAStop) {

@@ -673,11 +673,12 @@ TEST_F(FlightTrialTest, ThePilotsRemnantMovesTheSticksReproduciblyAndOnlyWhenAsk
 
 TEST_F(FlightTrialTest, APursuitPreviewOfTheReferencesAccelerationCutsTheForeAftOvershoot) {
   // The Lynx repositioned from 3 m aft of a spot 200 m astern of the ship in still air (the hover's
-  // minimum-jerk transfer, no turbulence): without preview the CG runs 0.66 m past the spot (22 % of
-  // the 3 m, measured); with the acceleration fed forward 0.65 s ahead (the pilot's delay, lag and
-  // attitude response time: docs/pilot_model.md, "Preview") it runs past by less than half that.
+  // minimum-jerk transfer, no turbulence): without preview the CG runs 0.36 m past the spot (12 % of
+  // the 3 m, measured); with the acceleration fed forward by the default preview, the pilot's delay
+  // plus lag (0.25 s: docs/pilot_model.md, "Preview"), it runs past by less than half that (0.16 m).
   const airwake::AirwakeModel wake(*db_);
   TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
+  EXPECT_DOUBLE_EQ(s.pilot_preview_s, s.human.delay_s + s.human.neuromuscular_lag_s);
   s.turbulence = false;
   s.duration_s = 30;
   s.manoeuvre.spot_S_m = {-200, 0, -30};
@@ -690,8 +691,8 @@ TEST_F(FlightTrialTest, APursuitPreviewOfTheReferencesAccelerationCutsTheForeAft
     for (const TrialSample& k : r.samples) beyond = std::max(beyond, k.p_S.x - s.manoeuvre.spot_S_m.x);
     return beyond;
   };
-  const double without = overshoot(0), with = overshoot(0.65);
-  EXPECT_GT(without, 0.45);
+  const double without = overshoot(0), with = overshoot(s.human.delay_s + s.human.neuromuscular_lag_s);
+  EXPECT_GT(without, 0.3);
   EXPECT_LT(with, 0.5 * without) << without << " m without preview";
 }
 
