@@ -1,8 +1,8 @@
 // Issue 25's flown acceptance, the bars the pilot meets on every shipped aircraft (docs/pilot_model.md,
-// "Measured against issue 25's acceptance"): the hover in turbulence over the spot at 50 kt, and no
-// `diverged` anywhere the trim converged. The shipped files and nothing tuned; fixed seeds, each bar
-// the issue's number. (The repositionings and the approaches through the mean wake, which the pilot
-// does not yet meet everywhere, are measured in the docs, not here.)
+// "Measured against issue 25's acceptance"): the repositionings in still air and the free stream,
+// the hover in turbulence over the spot at 50 kt, and no `diverged` anywhere the trim converged. The
+// shipped files and nothing tuned; fixed seeds, each bar the issue's number. (The approaches through
+// the mean wake, which the pilot does not yet meet everywhere, are measured in the docs, not here.)
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -28,11 +28,66 @@ namespace {
 const std::string kRoot = DECKWAKE_SOURCE_DIR;
 const char* const kAircraft[] = {"lynx", "uh60a", "bo105"};
 
+TEST(PilotAcceptance, ARepositioningOvershootsByAtMost15PercentAndSettlesWithin0p3m) {
+  // Every aircraft started 3 m aft, 3 m to starboard or 3 m above the spot (one at a time; the
+  // hover's minimum-jerk transfer), in still air and in a uniform free stream of 25 and 50 kt from
+  // ahead with no ship wake (`"air": "free-stream"`), calm sea, no turbulence, 40 s, mass point: the
+  // CG overshoots the spot along that axis by at most 15 % of the 3 m and stays within 0.3 m of the
+  // spot from 15 s on (issue 25). Measured: overshoots 0-7.4 %, largest distance from 15 s on 0.24 m.
+  const airwake::ShipDatabase db = airwake::LoadShipDatabase(kRoot + "/studies/ships/la_fayette_synthetic");
+  const airwake::AirwakeModel wake(db);
+  const Vec3d kOffsets[] = {{-3, 0, 0}, {0, 3, 0}, {0, 0, -3}};  // aft, starboard, above (z down)
+  for (const char* name : kAircraft) {
+    SCOPED_TRACE(name);
+    const rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/" + name + ".json");
+    const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(aircraft).schedule;
+    std::vector<TrialSpec> specs;
+    for (double wind_kt : {0.0, 25.0, 50.0})
+      for (const Vec3d& offset : kOffsets) {
+        TrialSpec s;
+        s.has_manoeuvre = true;
+        s.manoeuvre.type = pilot::ManoeuvreType::kHover;
+        s.pilot = PilotType::kMultiLoop;
+        s.coupling = Coupling::kMassPoint;
+        s.duration_s = 40;
+        s.time_step_s = 0.01;
+        s.start_S_m = s.manoeuvre.spot_S_m + offset;
+        s.wind_kt = wind_kt;
+        s.air = AirSource::kFreeStream;
+        s.turbulence = false;
+        specs.push_back(s);
+      }
+    TrialOptions options;
+    options.gains = &gains;
+    options.record_samples = true;
+    const std::vector<TrialResult> results = RunTrialBatch(specs, wake, aircraft, options);
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const TrialResult& r = results[i];
+      const Vec3d& offset = kOffsets[i % 3];
+      SCOPED_TRACE(std::to_string(specs[i].wind_kt) + " kt, offset " + std::to_string(offset.x) + " " + std::to_string(offset.y) + " " +
+                   std::to_string(offset.z));
+      ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
+      const Vec3d& spot = specs[i].manoeuvre.spot_S_m;
+      const Vec3d toward = (-1.0 / 3.0) * offset;  // unit vector from the start toward the spot
+      double overshoot = 0, after_15s = 0;
+      for (const TrialSample& k : r.samples) {
+        const Vec3d from_spot = k.p_S - spot;
+        overshoot = std::max(overshoot, Dot(from_spot, toward));
+        if (k.t_s >= 15) after_15s = std::max(after_15s, std::sqrt(Dot(from_spot, from_spot)));
+      }
+      std::printf("%s, %.0f kt, from (%+.0f, %+.0f, %+.0f) m: overshoot %.1f %%, largest distance from 15 s on %.2f m\n", name,
+                  specs[i].wind_kt, offset.x, offset.y, offset.z, 100 * overshoot / 3, after_15s);
+      EXPECT_LE(overshoot, 0.15 * 3);
+      EXPECT_LE(after_15s, 0.3);
+    }
+  }
+}
+
 TEST(PilotAcceptance, TheHoverInTurbulenceAt50ktHoldsTheSpotOnEveryAircraft) {
   // The default study's settings (128 cosines, the ship rolling 3 deg over 8 s, the start point and
   // the pilot's delay dispersed, 30 s), its cells changed to 50 kt from -15, 0 and +15 deg and its
   // aircraft to each shipped one, 10 trials per cell: mean RMS position error < 1.5 m per cell and no
-  // trial's largest error over 4 m (issue 25). Measured: mean RMS 0.73-0.91 m, largest 1.77-2.37 m.
+  // trial's largest error over 4 m (issue 25). Measured: mean RMS 0.73-0.91 m, largest 1.73-2.44 m.
   testing::TemporaryDirectory dir;
   for (const char* name : kAircraft) {
     SCOPED_TRACE(name);
