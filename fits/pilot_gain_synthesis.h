@@ -34,8 +34,9 @@ struct PilotDesignTargets {
   double attitude_integral_ratio = 0.1;  ///< the same for the pitch and roll attitude loops
   pilot::HumanOperatorParameters human;  ///< the delay and lag the gains are designed for
   /// [kt] free-air airspeeds of the schedule points, ascending from 0 (the hover, shared by every
-  /// azimuth); the second is the speed below which the azimuth's weight fades to none in hover.
-  std::vector<double> airspeeds_kt{0, 5, 10, 20, 30, 40, 50, 60};
+  /// azimuth); the second is the speed below which the azimuth's weight fades to none in hover. To
+  /// 80 kt: the approaches of issue 25's acceptance start at up to 70 kt of airspeed (docs/pilot_model.md).
+  std::vector<double> airspeeds_kt{0, 5, 10, 20, 30, 40, 50, 60, 70, 80};
   /// Directions of flight through the air, equally spaced from straight ahead (8: every 45 deg;
   /// pilot::PilotGainSchedule).
   int azimuth_count = 8;

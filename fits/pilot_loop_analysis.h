@@ -64,7 +64,7 @@ LinearPilotPlant MakeLinearPilotPlant(const rotorcraft::Aircraft& aircraft, cons
 using PlantResponseMatrix = Eigen::Matrix<std::complex<double>, kPlantOutputCount, rotorcraft::kStickCount>;
 PlantResponseMatrix PlantResponse(const LinearPilotPlant& plant, double omega_rad_s);
 
-/// The quasi-steady accelerated trim (docs/pilot_model.md, "Acceleration feed-forward"): the change of
+/// The quasi-steady accelerated trim (docs/pilot_model.md, "Feed-forward"): the change of
 /// roll and pitch attitude [rad] and of the sticks [%] that holds a constant acceleration of the CG
 /// [m/s^2] along x, y, z of the trim heading's frame W, starting from the trim: body rates zero, the
 /// rotor states in equilibrium, the heading held and the CG's velocity in W its trim value at that

@@ -73,9 +73,9 @@ constexpr int AccelerationFeedForward(int output, int axis) { return kAccelerati
 /// periodic in azimuth and held beyond the last speed, so no value jumps anywhere; below the second
 /// speed point the azimuth's weight fades with the speed to none in hover (the blend where the
 /// direction is undefined). A ray that ends before the last speed (no trim, or no accepted design)
-/// holds its last designed point's gains out to the end, and its feed-forward trims from its last
-/// point that trims (fits/pilot_gain_synthesis.cpp). One ray: a
-/// schedule on speed alone.
+/// holds its last designed point's gains out to the end, and its feed-forward values (the trims and
+/// the acceleration feed-forward) from its last point that trims (fits/pilot_gain_synthesis.cpp). One
+/// ray: a schedule on speed alone.
 struct PilotGainSchedule {
   std::vector<double> airspeed_mps;  ///< [m/s] ascending speed points, the first 0 (hover)
   int azimuth_count = 1;             ///< rays at azimuths 360 deg x r / azimuth_count, r = 0 .. count - 1

@@ -90,7 +90,7 @@ TEST_P(PilotGainSynthesisTest, EveryPointMeetsTheDampingCriterionWithItsCrossove
   // with the delay as 8 and as 16 Pade sections: the criterion must not hang on the approximation.
   const PilotDesign& d = Design();
   const PilotDesignPoint* worst = nullptr;
-  int regressed_past_20_percent = 0, points = 0, shortfalls = 0;
+  int regressed_past_20_percent = 0, points = 0, shortfalls = 0, shortfalls_above_60kt = 0;
   for (const PilotDesignPoint& p : d.points) {
     if (!p.in_schedule) continue;
     SCOPED_TRACE(Where(p));
@@ -100,7 +100,7 @@ TEST_P(PilotGainSynthesisTest, EveryPointMeetsTheDampingCriterionWithItsCrossove
     // A point the retune could not bring to the criterion is kept and says so, naming its mode.
     const bool short_of_damping = !p.damping_shortfall.empty();
     if (short_of_damping) {
-      ++shortfalls;
+      ++(p.airspeed_mps <= units::KnotsToMps(60) + 1e-9 ? shortfalls : shortfalls_above_60kt);
       EXPECT_LT(p.least_damped.damping_ratio, kMinClosedLoopDamping);
       EXPECT_NE(p.damping_shortfall.find(FormatNumber(p.least_damped.frequency_rad_s) + " rad/s"), std::string::npos) << p.damping_shortfall;
       std::printf("%s: %s kept below the criterion: %s\n", GetParam(), Where(p).c_str(), p.damping_shortfall.c_str());
@@ -136,9 +136,13 @@ TEST_P(PilotGainSynthesisTest, EveryPointMeetsTheDampingCriterionWithItsCrossove
     regressed_past_20_percent += regressed_far ? 1 : 0;
   }
   ASSERT_NE(worst, nullptr);
-  // As measured at this stop (docs/pilot_model.md, "Damping"): the Lynx's 50 and 60 kt forward points
-  // only; a change of the design that adds any fails here until the docs say so.
-  EXPECT_LE(shortfalls, std::string(GetParam()) == "lynx" ? 2 : 0);
+  // As measured at this stop (docs/pilot_model.md, "Damping"): up to issue 25's 60 kt, the Lynx's 50
+  // and 60 kt forward points only; beyond, on the points that carry the approaches' start airspeeds,
+  // the UH-60A's 80 kt forward point. A change of the design that adds any fails here until the docs
+  // say so.
+  const std::string name = GetParam();
+  EXPECT_LE(shortfalls, name == "lynx" ? 2 : 0);
+  EXPECT_LE(shortfalls_above_60kt, name == "uh60a" ? 1 : 0);
   std::printf("%s: %d points; least damped mode %.3f rad/s, damping %.3f, at %.1f kt, azimuth %.0f deg; %d points with a crossover "
               "regressed more than 20 %% below its target\n",
               GetParam(), points, worst->least_damped.frequency_rad_s, worst->least_damped.damping_ratio, worst->airspeed_mps / 0.514444,

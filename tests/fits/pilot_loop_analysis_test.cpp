@@ -1,7 +1,7 @@
 // Tests fits/pilot_loop_analysis.h: the loop-breaking algebra against transfer functions written out
 // by hand for one loop and for an inner/outer pair, the crossover search, the closed-loop eigenvalues
 // with no pilot (the aircraft's own, plus the pilot's integrators and the human's poles) and their
-// convergence in the number of delay sections.
+// convergence in the number of delay sections; the accelerated trim's hover limit.
 #include "fits/pilot_loop_analysis.h"
 
 #include <gtest/gtest.h>
@@ -129,6 +129,26 @@ TEST_F(PilotLoopAnalysisTest, MeasuredCrossoversAreWhereTheLoopGainIsOne) {
   EXPECT_EQ(heading.falling_rad_s.front(), heading.crossover_rad_s);
   // Loops with no gain never reach |L| = 1.
   EXPECT_EQ(m[static_cast<int>(PilotLoop::kPitchAttitude)].crossings, 0);
+}
+
+TEST_F(PilotLoopAnalysisTest, TheAcceleratedTrimInHoverIsTheRigidBodysAttitudeAndTheHeaveControl) {
+  // In hover a constant horizontal acceleration takes the attitude that tilts the thrust by a / g and
+  // no stick (the thrust's tilt is all it needs: rates, so the hub moment, stay zero), to the model's
+  // couplings; a vertical one takes the collective the quasi-steady heave control derivative gives,
+  // Z_collective per % of stick with the rotor residualised (linearization.h: computed apart, from
+  // the rotor's low-frequency limit), to its couplings. Lynx (the fixture's hover).
+  const AccelerationSensitivity s = AcceleratedTrimSensitivity(*plant_);
+  const double g0 = rotorcraft::kGravity_mps2;
+  constexpr int kRoll = 0, kPitch = 1, kStick = 2, kCollective = 2;
+  EXPECT_NEAR(s(kPitch, 0) * -g0, 1.0, 0.01);  // nose down accelerates forward
+  EXPECT_NEAR(s(kRoll, 1) * g0, 1.0, 0.01);    // right wing down accelerates right
+  EXPECT_LT(std::abs(s(kPitch, 1)) * g0, 0.01);
+  EXPECT_LT(std::abs(s(kRoll, 0)) * g0, 0.01);
+  for (int stick = 0; stick < rotorcraft::kStickCount; ++stick)
+    for (int axis = 0; axis < 2; ++axis) EXPECT_LT(std::abs(s(kStick + stick, axis)), 0.05) << stick << " " << axis;
+  const double z_collective_mps2_per_pct = plant_->B_quasi_steady(1, kCollective);  // rows u w q theta v p phi r
+  EXPECT_LT(s(kStick + kCollective, 2), 0.0);  // accelerating down (z down): less collective
+  EXPECT_NEAR(s(kStick + kCollective, 2) * z_collective_mps2_per_pct, 1.0, 0.02);
 }
 
 TEST_F(PilotLoopAnalysisTest, WithoutAPilotTheClosedLoopIsTheAircraftPlusIntegratorsAndHumanPoles) {
