@@ -272,19 +272,19 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
     point.airspeed_mps = units::KnotsToMps(n == 0 ? 0.0 : speeds_kt[1 + (n - 1) % per_ray]);
     point.azimuth_deg = n == 0 ? 0.0 : pilot::RayAzimuthDeg(static_cast<int>((n - 1) / per_ray), targets.azimuth_count);
   }
-  auto design_point = [&](std::size_t n) {
-    PilotDesignPoint& point = design.points[n];
+  // Trims and linearises a point: its plant and its feed-forward values (the trim, the accelerated
+  // trim); false where it does not trim.
+  auto trim_point = [&](PilotDesignPoint& point) {
     FlightCondition c;
     c.forward_speed_mps = point.airspeed_mps * std::cos(units::DegToRad(point.azimuth_deg));
     c.sideways_speed_mps = point.airspeed_mps * std::sin(units::DegToRad(point.azimuth_deg));
     const TrimResult trim = Trim(aircraft, c);
     if (!trim.converged) {
       point.failure = "not trimmed: " + trim.failure;
-      return;
+      return false;
     }
     const Linearization lin = Linearize(aircraft, c, trim);
     point.plant = MakeLinearPilotPlant(aircraft, lin, trim, point.airspeed_mps);
-    DesignAtPoint(targets, point);
     point.gains[kTrimPitch] = trim.pitch_rad;
     point.gains[kTrimRoll] = trim.roll_rad;
     const std::array<double, rotorcraft::kStickCount> sticks =
@@ -293,9 +293,33 @@ PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const Pil
     const AccelerationSensitivity per_acceleration = AcceleratedTrimSensitivity(point.plant);
     for (int o = 0; o < per_acceleration.rows(); ++o)
       for (int a = 0; a < 3; ++a) point.gains[AccelerationFeedForward(o, a)] = per_acceleration(o, a);
+    return true;
+  };
+  // The loops' design at a trimmed point, its feed-forward values kept.
+  auto design_loops = [&](PilotDesignPoint& point) {
+    const PilotGainPoint feed_forward = point.gains;
+    DesignAtPoint(targets, point);
+    for (int i = kTrimPitch; i < kCount; ++i) point.gains[i] = feed_forward[i];
+  };
+  // Task 0 the hover, task 1 + r ray r in ascending speed: a ray's points are trimmed up to its first
+  // that does not trim and designed up to its first without an accepted design (the schedule uses
+  // nothing of a point beyond either: below). Each point's design is its own, so the result does not
+  // depend on the threads.
+  auto design_task = [&](std::size_t task) {
+    if (task == 0) {
+      if (trim_point(design.points.front())) design_loops(design.points.front());
+      return;
+    }
+    bool designing = true;
+    for (std::size_t s = 0; s < per_ray; ++s) {
+      PilotDesignPoint& point = design.points[1 + (task - 1) * per_ray + s];
+      if (!trim_point(point)) return;
+      if (designing) design_loops(point);
+      designing = designing && point.stable;
+    }
   };
   const ForkJoinEdges edges;
-  tbb::parallel_for(std::size_t{0}, design.points.size(), edges.Task(design_point));
+  tbb::parallel_for(std::size_t{0}, 1 + rays, edges.Task(design_task));
   edges.Joined();
 
   // The schedule, in order: a ray takes its points' gains up to its first speed without a trim or

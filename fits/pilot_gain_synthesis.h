@@ -87,10 +87,12 @@ struct PilotDesign {
   std::vector<PilotDesignPoint> points;
 };
 
-/// Designs the gains at the hover and at each speed of `targets` on each azimuth's ray (points
-/// designed in parallel, each on its own; the result does not depend on the threads). A ray ends at
-/// its first speed whose trim fails (reported; the schedule holds the last trimmed point's values
-/// beyond it). Points in `points`: the hover, then ray by ray in ascending speed.
+/// Designs the gains at the hover and at each speed of `targets` on each azimuth's ray (the rays in
+/// parallel, each point's design its own; the result does not depend on the threads). A ray ends at
+/// its first speed whose trim fails or whose design is not accepted (reported; the schedule holds
+/// the last designed point's gains and the last trimmed point's feed-forward beyond it); points
+/// beyond are trimmed up to the first that does not trim, and not designed. Points in `points`: the
+/// hover, then ray by ray in ascending speed.
 /// @throws InputError naming the aircraft when the hover does not trim, or naming the point when a
 /// point of the schedule trims but has no accepted design.
 PilotDesign SynthesizePilotGains(const rotorcraft::Aircraft& aircraft, const PilotDesignTargets& targets = {});

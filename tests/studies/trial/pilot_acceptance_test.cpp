@@ -28,6 +28,20 @@ namespace {
 const std::string kRoot = DECKWAKE_SOURCE_DIR;
 const char* const kAircraft[] = {"lynx", "uh60a", "bo105"};
 
+// A 40 s piloted hover over the spot with `wind_kt` of relative wind, mass point, calm sea.
+TrialSpec Hover40s(double wind_kt) {
+  TrialSpec s;
+  s.has_manoeuvre = true;
+  s.manoeuvre.type = pilot::ManoeuvreType::kHover;
+  s.pilot = PilotType::kMultiLoop;
+  s.coupling = Coupling::kMassPoint;
+  s.duration_s = 40;
+  s.time_step_s = 0.01;
+  s.start_S_m = s.manoeuvre.spot_S_m;
+  s.wind_kt = wind_kt;
+  return s;
+}
+
 TEST(PilotAcceptance, ARepositioningOvershootsByAtMost15PercentAndSettlesWithin0p3m) {
   // Every aircraft started 3 m aft, 3 m to starboard or 3 m above the spot (one at a time; the
   // hover's minimum-jerk transfer), in still air and in a uniform free stream of 25 and 50 kt from
@@ -44,15 +58,8 @@ TEST(PilotAcceptance, ARepositioningOvershootsByAtMost15PercentAndSettlesWithin0
     std::vector<TrialSpec> specs;
     for (double wind_kt : {0.0, 25.0, 50.0})
       for (const Vec3d& offset : kOffsets) {
-        TrialSpec s;
-        s.has_manoeuvre = true;
-        s.manoeuvre.type = pilot::ManoeuvreType::kHover;
-        s.pilot = PilotType::kMultiLoop;
-        s.coupling = Coupling::kMassPoint;
-        s.duration_s = 40;
-        s.time_step_s = 0.01;
+        TrialSpec s = Hover40s(wind_kt);
         s.start_S_m = s.manoeuvre.spot_S_m + offset;
-        s.wind_kt = wind_kt;
         s.air = AirSource::kFreeStream;
         s.turbulence = false;
         specs.push_back(s);
@@ -147,15 +154,7 @@ TEST(PilotAcceptance, NoHoverDivergesWhereTheAircraftTrims) {
     std::vector<TrialSpec> specs;
     for (double wind_kt : {25.0, 35.0, 50.0})
       for (int beta_deg = -150; beta_deg <= 180; beta_deg += 30) {
-        TrialSpec s;
-        s.has_manoeuvre = true;
-        s.manoeuvre.type = pilot::ManoeuvreType::kHover;
-        s.pilot = PilotType::kMultiLoop;
-        s.coupling = Coupling::kMassPoint;
-        s.duration_s = 40;
-        s.time_step_s = 0.01;
-        s.start_S_m = s.manoeuvre.spot_S_m;
-        s.wind_kt = wind_kt;
+        TrialSpec s = Hover40s(wind_kt);
         s.beta_deg = beta_deg;
         s.turbulence = true;
         s.turbulence_terms = 128;
