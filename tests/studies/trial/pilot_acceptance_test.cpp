@@ -42,6 +42,16 @@ TrialSpec Hover40s(double wind_kt) {
   return s;
 }
 
+// The shipped aircraft `name` flies `specs` in one batch with the pilot synthesised for it.
+std::vector<TrialResult> FlyWithItsPilot(const char* name, const airwake::AirwakeModel& wake, const std::vector<TrialSpec>& specs) {
+  const rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/" + name + ".json");
+  const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(aircraft).schedule;
+  TrialOptions options;
+  options.gains = &gains;
+  options.record_samples = true;
+  return RunTrialBatch(specs, wake, aircraft, options);
+}
+
 TEST(PilotAcceptance, ARepositioningOvershootsByAtMost15PercentAndSettlesWithin0p3m) {
   // Every aircraft started 3 m aft, 3 m to starboard or 3 m above the spot (one at a time; the
   // hover's minimum-jerk transfer), in still air and in a uniform free stream of 25 and 50 kt from
@@ -51,23 +61,18 @@ TEST(PilotAcceptance, ARepositioningOvershootsByAtMost15PercentAndSettlesWithin0
   const airwake::ShipDatabase db = airwake::LoadShipDatabase(kRoot + "/studies/ships/la_fayette_synthetic");
   const airwake::AirwakeModel wake(db);
   const Vec3d kOffsets[] = {{-3, 0, 0}, {0, 3, 0}, {0, 0, -3}};  // aft, starboard, above (z down)
+  std::vector<TrialSpec> specs;
+  for (double wind_kt : {0.0, 25.0, 50.0})
+    for (const Vec3d& offset : kOffsets) {
+      TrialSpec s = Hover40s(wind_kt);
+      s.start_S_m = s.manoeuvre.spot_S_m + offset;
+      s.air = AirSource::kFreeStream;
+      s.turbulence = false;
+      specs.push_back(s);
+    }
   for (const char* name : kAircraft) {
     SCOPED_TRACE(name);
-    const rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/" + name + ".json");
-    const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(aircraft).schedule;
-    std::vector<TrialSpec> specs;
-    for (double wind_kt : {0.0, 25.0, 50.0})
-      for (const Vec3d& offset : kOffsets) {
-        TrialSpec s = Hover40s(wind_kt);
-        s.start_S_m = s.manoeuvre.spot_S_m + offset;
-        s.air = AirSource::kFreeStream;
-        s.turbulence = false;
-        specs.push_back(s);
-      }
-    TrialOptions options;
-    options.gains = &gains;
-    options.record_samples = true;
-    const std::vector<TrialResult> results = RunTrialBatch(specs, wake, aircraft, options);
+    const std::vector<TrialResult> results = FlyWithItsPilot(name, wake, specs);
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const TrialResult& r = results[i];
       const Vec3d& offset = kOffsets[i % 3];
@@ -147,23 +152,19 @@ TEST(PilotAcceptance, NoHoverDivergesWhereTheAircraftTrims) {
   const airwake::AirwakeModel wake(db);
   int trials = 0, out_of_control = 0;
   std::map<TrialStatus, int> count;
+  std::vector<TrialSpec> specs;
+  for (double wind_kt : {25.0, 35.0, 50.0})
+    for (int beta_deg = -150; beta_deg <= 180; beta_deg += 30) {
+      TrialSpec s = Hover40s(wind_kt);
+      s.beta_deg = beta_deg;
+      s.turbulence = true;
+      s.turbulence_terms = 128;
+      s.seed = 1;
+      specs.push_back(s);
+    }
   for (const char* name : kAircraft) {
     SCOPED_TRACE(name);
-    const rotorcraft::Aircraft aircraft = rotorcraft::LoadAircraft(kRoot + "/studies/aircraft/" + name + ".json");
-    const pilot::PilotGainSchedule gains = fits::SynthesizePilotGains(aircraft).schedule;
-    std::vector<TrialSpec> specs;
-    for (double wind_kt : {25.0, 35.0, 50.0})
-      for (int beta_deg = -150; beta_deg <= 180; beta_deg += 30) {
-        TrialSpec s = Hover40s(wind_kt);
-        s.beta_deg = beta_deg;
-        s.turbulence = true;
-        s.turbulence_terms = 128;
-        s.seed = 1;
-        specs.push_back(s);
-      }
-    TrialOptions options;
-    options.gains = &gains;
-    const std::vector<TrialResult> results = RunTrialBatch(specs, wake, aircraft, options);
+    const std::vector<TrialResult> results = FlyWithItsPilot(name, wake, specs);
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const TrialResult& r = results[i];
       SCOPED_TRACE(std::to_string(specs[i].wind_kt) + " kt from " + std::to_string(specs[i].beta_deg) + " deg");
