@@ -112,10 +112,13 @@ SticksOf<T> PilotCommand(const PilotGainSchedule& g, const PilotTrim& trim, cons
   // attitude would follow its commands through a lag of the lead's time constant (1.7 s for the
   // UH-60A in hover); the velocity loops' part is left out of the rate, as a pilot leads the attitude
   // the manoeuvre asks for, not his own corrections (docs/pilot_model.md, "Feed-forward").
-  const T pitch_ff_rate = s.started ? T(1.0 / dt_s) * (pitch_ff - s.previous_pitch_feed_forward_rad) : T(0);
-  const T roll_ff_rate = s.started ? T(1.0 / dt_s) * (roll_ff - s.previous_roll_feed_forward_rad) : T(0);
-  s.previous_pitch_feed_forward_rad = pitch_ff;
-  s.previous_roll_feed_forward_rad = roll_ff;
+  auto rate_of = [&](const T& value, T& previous) {
+    const T rate = s.started ? T(1.0 / dt_s) * (value - previous) : T(0);
+    previous = value;
+    return rate;
+  };
+  const T pitch_ff_rate = rate_of(pitch_ff, s.previous_pitch_feed_forward_rad);
+  const T roll_ff_rate = rate_of(roll_ff, s.previous_roll_feed_forward_rad);
   s.started = true;
   SticksOf<T>& driven = s.error_command;  // the loops' part of the command
   driven[kLongitudinal] =

@@ -121,7 +121,7 @@ void ParsePilot(const io::JsonObject& p, TrialSpec& s) {
     for (int i = 0; i < rotorcraft::kStickCount; ++i)
       h.rate_limit_pct_per_s[i] = NumberIn(r, rotorcraft::kStickNames[i], h.rate_limit_pct_per_s[i], 0, 10000, true, "must lie in (0, 10000] %/s");
   }
-  s.pilot_preview_s = NumberIn(p, "preview_s", h.delay_s + h.neuromuscular_lag_s, 0, 2, false, "must lie in [0, 2] s");
+  s.pilot_preview_s = NumberIn(p, "preview_s", DefaultPilotPreview(h), 0, 2, false, "must lie in [0, 2] s");
   if (p.Has("remnant")) {
     const io::JsonObject r = p.Object("remnant");
     r.RejectUnknownKeys({"noise_ratio", "window_s"});

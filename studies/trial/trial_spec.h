@@ -34,6 +34,10 @@ enum class AirSource { kShipWake, kFreeStream };
 /// Who flies: nobody (controls held at trim) or the multi-loop pilot (engine/pilot/multi_loop_pilot.h).
 enum class PilotType { kOpenLoop, kMultiLoop };
 
+/// [s] The default pursuit preview: the pilot's own delay plus his neuromuscular lag, 0.25 s for the
+/// default human (docs/pilot_model.md, "Preview").
+inline double DefaultPilotPreview(const pilot::HumanOperatorParameters& human) { return human.delay_s + human.neuromuscular_lag_s; }
+
 struct TrialSpec {
   std::string path;                 ///< the spec file (relative paths inside it are relative to it)
   std::string ship_database, aircraft;
@@ -59,9 +63,9 @@ struct TrialSpec {
   PilotType pilot = PilotType::kOpenLoop;
   pilot::HumanOperatorParameters human;  ///< the pilot's delay, lag and rate limits
   pilot::RemnantParameters remnant;      ///< the pilot's remnant (off unless the file asks for it)
-  /// [s] pursuit preview of the reference's acceleration (multi_loop_pilot.h): by default the pilot's
-  /// own delay plus neuromuscular lag (0.15 + 0.1 s unless the file sets them; docs/pilot_model.md, "Preview")
-  double pilot_preview_s = pilot::HumanOperatorParameters{}.delay_s + pilot::HumanOperatorParameters{}.neuromuscular_lag_s;
+  /// [s] pursuit preview of the reference's acceleration (multi_loop_pilot.h): by default
+  /// DefaultPilotPreview of the pilot's delay and lag (docs/pilot_model.md, "Preview")
+  double pilot_preview_s = DefaultPilotPreview(pilot::HumanOperatorParameters{});
   fits::PilotDesignTargets pilot_design; ///< the gain synthesis' targets (defaults, or the file's overrides)
   double duration_s = 10, time_step_s = 0.01;
   std::size_t output_every = 1;     ///< write every n-th step

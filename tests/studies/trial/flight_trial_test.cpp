@@ -678,7 +678,8 @@ TEST_F(FlightTrialTest, APursuitPreviewOfTheReferencesAccelerationCutsTheForeAft
   // plus lag (0.25 s: docs/pilot_model.md, "Preview"), it runs past by less than half that (0.16 m).
   const airwake::AirwakeModel wake(*db_);
   TrialSpec s = Piloted(pilot::ManoeuvreType::kHover);
-  EXPECT_DOUBLE_EQ(s.pilot_preview_s, s.human.delay_s + s.human.neuromuscular_lag_s);
+  EXPECT_DOUBLE_EQ(s.pilot_preview_s, DefaultPilotPreview(s.human));
+  EXPECT_DOUBLE_EQ(DefaultPilotPreview(s.human), 0.15 + 0.1);
   s.turbulence = false;
   s.duration_s = 30;
   s.manoeuvre.spot_S_m = {-200, 0, -30};
@@ -691,7 +692,7 @@ TEST_F(FlightTrialTest, APursuitPreviewOfTheReferencesAccelerationCutsTheForeAft
     for (const TrialSample& k : r.samples) beyond = std::max(beyond, k.p_S.x - s.manoeuvre.spot_S_m.x);
     return beyond;
   };
-  const double without = overshoot(0), with = overshoot(s.human.delay_s + s.human.neuromuscular_lag_s);
+  const double without = overshoot(0), with = overshoot(DefaultPilotPreview(s.human));
   EXPECT_GT(without, 0.3);
   EXPECT_LT(with, 0.5 * without) << without << " m without preview";
 }
